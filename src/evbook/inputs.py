@@ -1,0 +1,569 @@
+"""The input file: schema, loading and validation.
+
+An input file is YAML (see ``templates/f150.yaml``). Every dimensional value
+is a string ``"<number> <unit>"`` parsed with pint; dimensionless values are
+plain numbers. Validation happens here, at the boundary: the physics functions
+trust their arguments.
+
+Each input has a *name*: its YAML path joined by underscores
+(``vehicle.mass`` -> ``vehicle_mass``). The name is the key of
+:attr:`Inputs.si` and the defined name of the input's SI cell in the workbook.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from .errors import InputError
+from .units import ParsedQuantity, UnitProblem, parse_quantity
+
+
+@dataclass(frozen=True)
+class Field:
+    """One scalar input of the schema.
+
+    ``dimension`` is a key of :data:`evbook.units.DIMENSIONS`, ``"number"`` for
+    a plain dimensionless number, ``"count"`` for a whole number, or
+    ``"choice"``.
+    """
+
+    path: tuple
+    label: str
+    symbol: str
+    dimension: str
+    source: str
+    description: str
+    lower: float | None = None          # SI bound
+    lower_open: bool = True             # lower bound excluded
+    upper: float | None = None          # SI bound
+    upper_open: bool = False
+    choices: tuple = ()
+    required: bool = True
+    #: Python/display name of the SI unit for numbers
+    si_unit: str = "-"
+
+    @property
+    def name(self) -> str:
+        return "_".join(self.path)
+
+    @property
+    def key(self) -> str:
+        return ".".join(self.path)
+
+
+POS = dict(lower=0.0, lower_open=True)
+FRACTION = dict(lower=0.0, lower_open=True, upper=1.0, upper_open=False)
+GRADE = dict(lower=-math.pi / 2, lower_open=True, upper=math.pi / 2, upper_open=True)
+P = "Paper"
+
+FIELDS: tuple[Field, ...] = (
+    # -- vehicle ---------------------------------------------------------
+    Field(("vehicle", "mass"), "Vehicle mass without battery (with motor, without engine and transmission)",
+          "W0", "mass", f"{P} eq. 12; Sec. II: 4000 lb", "W0: vehicle mass including the motor, without engine, transmission and battery", **POS),
+    Field(("vehicle", "frontal_area"), "Frontal area", "A", "area", f"{P} eq. 2; Sec. II: 34 ft^2",
+          "Projected frontal area of the vehicle (with trailer, if any)", **POS),
+    Field(("vehicle", "drag_coefficient"), "Aerodynamic drag coefficient", "C_D", "number",
+          f"{P} eq. 2: 0.45 for a late-model F-150", "Aerodynamic drag coefficient", **POS),
+    Field(("vehicle", "lift_coefficient"), "Aerodynamic lift coefficient", "C_L", "number",
+          f"{P} eq. 19: 0.3-0.5, 0.4 used", "Aerodynamic lift coefficient (positive lifts the body)",
+          lower=-5.0, lower_open=False, upper=5.0),
+    Field(("vehicle", "rolling_resistance_coefficient"), "Rolling resistance coefficient", "f_r", "number",
+          f"{P} eq. 3: 0.01-0.02, 0.015 used", "Coefficient of rolling resistance of the tyres", **FRACTION),
+    Field(("vehicle", "wheelbase"), "Wheelbase", "L = b + c", "length", f"{P} Sec. III: 126 in",
+          "Distance between the front and rear axles", **POS),
+    Field(("vehicle", "cg_height"), "Height of the centre of gravity", "h", "length", f"{P} Sec. III: 1 m",
+          "Height of the centre of gravity above the road", **POS),
+    Field(("vehicle", "drag_height"), "Height of the aerodynamic drag force", "h_a", "length",
+          f"{P} Sec. III: 1.1 m", "Height above the road at which the drag force acts", **POS),
+    Field(("vehicle", "front_weight_fraction"), "Static weight fraction on the front axle", "c/L", "number",
+          f"{P} Sec. III: 55 %", "Share of the static weight carried by the front axle", **FRACTION),
+    Field(("vehicle", "wheel_radius"), "Loaded wheel radius", "r", "length", f"{P} eq. 21: 0.351 m",
+          "Loaded radius of the driven tyres", **POS),
+    Field(("vehicle", "driven_axle"), "Driven axle", "-", "choice", f"{P} Sec. III: rear-wheel drive",
+          "Which axle is driven: rear or front", choices=("rear", "front")),
+    # -- environment -----------------------------------------------------
+    Field(("environment", "air_density"), "Air density", "rho", "density",
+          f"{P} eq. 2: 0.00236 lb-s^2/ft^4 (59 F, 29.92 inHg)", "Density of the ambient air", **POS),
+    Field(("environment", "gravity"), "Gravitational acceleration", "g", "acceleration", "Standard gravity",
+          "Acceleration of gravity (W = m g)", **POS),
+    Field(("environment", "road_friction_coefficient"), "Tyre-road friction coefficient", "mu", "number",
+          f"{P} eq. 22: 0.95", "Peak friction coefficient between the driven tyres and the road",
+          lower=0.0, lower_open=True, upper=3.0),
+    Field(("environment", "grade"), "Road grade for cruise and acceleration", "theta", "angle",
+          f"{P} eq. 1: 0 deg", "Incline of the road for the cruise and 0-60 cases (angle, or slope in %)", **GRADE),
+    # -- battery ---------------------------------------------------------
+    Field(("battery", "mass"), "Battery mass", "W_b", "mass", f"{P} eq. 12; Sec. II: 1000 lb",
+          "Mass of the candidate battery pack", **POS),
+    Field(("battery", "specific_energy"), "Battery specific energy", "D_se", "specific_energy",
+          f"{P} eq. 8", "Usable energy per unit battery mass", **POS),
+    Field(("battery", "max_power"), "Battery maximum power", "P_b,max", "power", f"{P} Sec. III: 140 kW",
+          "Maximum electrical power the pack can deliver", **POS),
+    Field(("battery", "voltage"), "Battery pack voltage", "U", "voltage", f"{P} Sec. II: 300 V",
+          "Nominal pack voltage, for the current requirement", **POS),
+    # -- drivetrain ------------------------------------------------------
+    Field(("drivetrain", "efficiency"), "Battery-to-wheel delivery efficiency", "eta", "number",
+          f"{P} eq. 8: 75 %", "Share of battery energy delivered to the wheels", **FRACTION),
+    Field(("drivetrain", "gear_ratio"), "Gear reduction (motor to wheel speed)", "G", "number",
+          f"{P} Sec. III: 10", "Ratio of motor speed to driven-wheel speed", **POS),
+    # -- requirements ----------------------------------------------------
+    Field(("requirements", "range"), "Driving range at constant speed", "d", "length",
+          f"{P} eqs. 6-16; Fig. 2", "Required distance on one charge at the range speed", **POS),
+    Field(("requirements", "range_speed"), "Speed for the range requirement", "V_d", "speed",
+          f"{P} Fig. 2: 40 mph", "Constant speed at which the range is driven", **POS),
+    Field(("requirements", "average_grade"), "Average slope of the trip", "theta*", "angle",
+          f"{P} eq. 6: sin(theta*) = dh/d", "Average slope of the trip, from the elevation change", **GRADE),
+    Field(("requirements", "cruise_speed"), "Maximum cruise speed", "V_max", "speed", f"{P} Sec. II: 80 mph",
+          "Highest speed the vehicle must hold indefinitely (rated power)", **POS),
+    Field(("requirements", "zero_to_sixty"), "0-60 mph time", "t_60", "time", f"{P} Sec. III: 10 s",
+          "Longest acceptable full-throttle 0-60 mph time", **POS),
+)
+
+#: Default values of the studies section (sweeps behind the paper's figures).
+STUDY_FIELDS: tuple[Field, ...] = (
+    Field(("studies", "fig2", "battery_mass_min"), "Fig. 2 sweep: smallest battery mass", "W_b,min", "mass",
+          f"{P} Fig. 2", "Lower end of the battery-mass axis of Fig. 2", **POS),
+    Field(("studies", "fig2", "battery_mass_max"), "Fig. 2 sweep: largest battery mass", "W_b,max", "mass",
+          f"{P} Fig. 2", "Upper end of the battery-mass axis of Fig. 2", **POS),
+    Field(("studies", "fig2", "points"), "Fig. 2 sweep: number of points", "n", "count",
+          "Study layout", "Rows of the Fig. 2 table (rebuild to change)", lower=2, lower_open=False, upper=500),
+    Field(("studies", "fig3", "speed_min"), "Fig. 3 sweep: lowest cruise speed", "V_min", "speed",
+          f"{P} Fig. 3", "Lower end of the speed axis of Fig. 3", **POS),
+    Field(("studies", "fig3", "speed_max"), "Fig. 3 sweep: highest cruise speed", "V_max", "speed",
+          f"{P} Fig. 3", "Upper end of the speed axis of Fig. 3", **POS),
+    Field(("studies", "fig3", "points"), "Fig. 3 sweep: number of points", "n", "count",
+          "Study layout", "Rows of the Fig. 3 table (rebuild to change)", lower=2, lower_open=False, upper=500),
+    Field(("studies", "fig4", "battery_mass_min"), "Fig. 4 sweep: smallest battery mass", "W_b,min", "mass",
+          f"{P} Fig. 4: 500 lb", "Lower end of the battery-mass axis of Fig. 4", **POS),
+    Field(("studies", "fig4", "battery_mass_max"), "Fig. 4 sweep: largest battery mass", "W_b,max", "mass",
+          f"{P} Fig. 4: 1500 lb", "Upper end of the battery-mass axis of Fig. 4", **POS),
+    Field(("studies", "fig4", "points"), "Fig. 4 sweep: number of points", "n", "count",
+          "Study layout", "Rows of the Fig. 4 table (rebuild to change)", lower=2, lower_open=False, upper=500),
+)
+
+STUDY_DEFAULTS = {
+    "fig2": {"ranges": ["50 mi", "100 mi", "150 mi", "200 mi"], "battery_mass_min": "200 lb",
+             "battery_mass_max": "4000 lb", "points": 39},
+    "fig3": {"speed_min": "20 mph", "speed_max": "100 mph", "points": 17},
+    "fig4": {"battery_mass_min": "500 lb", "battery_mass_max": "1500 lb", "points": 11},
+}
+
+SECTIONS = ("vehicle", "environment", "battery", "drivetrain", "requirements")
+TOP_LEVEL = {"name", "notes", *SECTIONS, "motor", "studies"}
+MAX_FIG2_RANGES = 8
+
+
+@dataclass(frozen=True)
+class InputItem:
+    """One input as the user gave it, with its SI value."""
+
+    field: Field
+    value: Any                       # number as typed, or the choice text
+    unit: str                        # unit as typed ('' for numbers)
+    si: Any                          # SI value (float), or the choice text
+    factor: float = 1.0              # si = value * factor (unless slope)
+    slope: bool = False              # grade given in percent: si = atan(value*factor)
+    line: int | None = None
+
+    @property
+    def name(self) -> str:
+        return self.field.name
+
+    @property
+    def si_unit(self) -> str:
+        return self.field.si_unit if self.field.dimension in ("number", "count", "choice") else _si_unit(self.field)
+
+    @property
+    def as_text(self) -> str:
+        """The value as it would be written in YAML."""
+        if self.unit:
+            return f"{_fmt_number(self.value)} {self.unit}"
+        return self.value if isinstance(self.value, str) else _fmt_number(self.value)
+
+
+def _si_unit(f: Field) -> str:
+    from .units import DIMENSIONS
+
+    return DIMENSIONS[f.dimension][1]
+
+
+def _fmt_number(x) -> str:
+    if isinstance(x, float) and x.is_integer() and abs(x) < 1e15:
+        return str(int(x))
+    return repr(x) if isinstance(x, float) else str(x)
+
+
+@dataclass
+class Inputs:
+    """A validated input file."""
+
+    name: str
+    notes: str | None
+    items: dict = field(default_factory=dict)          # name -> InputItem, in sheet order
+    fig2_ranges: list = field(default_factory=list)    # InputItems named studies_fig2_range_<k>
+    source: str | None = None
+
+    motor: "MotorCurve | None" = None
+
+    @property
+    def si(self) -> dict:
+        """SI values of every scalar input, by name."""
+        out = {n: it.si for n, it in self.items.items()}
+        out.update({it.name: it.si for it in self.fig2_ranges})
+        return out
+
+    def all_items(self):
+        """Every scalar InputItem, in sheet order (the Fig. 2 ranges last)."""
+        return list(self.items.values()) + list(self.fig2_ranges)
+
+    def __getitem__(self, name):
+        return self.si[name]
+
+
+@dataclass(frozen=True)
+class MotorCurve:
+    """The motor's full-load curve: speed, maximum torque, efficiency.
+
+    ``speed`` [rad/s], ``torque`` [N*m] and ``efficiency`` [-] are SI arrays in
+    table order; ``rows`` keeps the numbers as typed, in ``speed_unit`` and
+    ``torque_unit``. Torque is interpolated linearly between rows and is zero
+    beyond the last speed (the motor's speed limit).
+    """
+
+    speed_unit: str
+    torque_unit: str
+    speed_factor: float
+    torque_factor: float
+    rows: tuple                      # ((speed, torque, efficiency), ...) as typed
+    description: str | None = None
+    line: int | None = None
+
+    @property
+    def speed(self):
+        import numpy as np
+
+        return np.array([r[0] for r in self.rows], dtype=float) * self.speed_factor
+
+    @property
+    def torque(self):
+        import numpy as np
+
+        return np.array([r[1] for r in self.rows], dtype=float) * self.torque_factor
+
+    @property
+    def efficiency(self):
+        import numpy as np
+
+        return np.array([r[2] for r in self.rows], dtype=float)
+
+    @property
+    def max_speed(self) -> float:
+        """Highest speed of the table [rad/s]."""
+        return self.rows[-1][0] * self.speed_factor
+
+
+MOTOR_KEYS = ("description", "speed_unit", "torque_unit", "curve")
+
+
+def _load_motor(block, lines, err):
+    from .units import factor_to_si
+
+    path = ("motor",)
+    if not isinstance(block, dict):
+        raise err(path, "must be a mapping with speed_unit, torque_unit and curve")
+    for key in block:
+        if key not in MOTOR_KEYS:
+            raise err(path + (key,), f"unknown key{_suggest(key, MOTOR_KEYS)}")
+    for key in ("speed_unit", "torque_unit", "curve"):
+        if block.get(key) is None:
+            raise err(path + (key,), "missing required key")
+    desc = block.get("description")
+    if desc is not None and not isinstance(desc, str):
+        raise err(path + ("description",), "must be text")
+    factors = {}
+    for key, dim in (("speed_unit", "angular_speed"), ("torque_unit", "torque")):
+        unit = block[key]
+        if not isinstance(unit, str):
+            raise err(path + (key,), f"must be a unit, got {unit!r}")
+        try:
+            factors[key] = factor_to_si(unit, dim)[0]
+        except UnitProblem as exc:
+            raise err(path + (key,), str(exc)) from None
+    curve = block["curve"]
+    cpath = path + ("curve",)
+    if not isinstance(curve, list) or len(curve) < 2:
+        raise err(cpath, "must be a list of at least two rows [speed, max torque, efficiency]")
+    rows = []
+    for i, row in enumerate(curve):
+        rpath = cpath + (f"[{i}]",)
+        if not isinstance(row, list) or len(row) != 3:
+            raise err(rpath, f"row {i + 1} must be [speed, max torque, efficiency], got {row!r}")
+        nums = [_plain_number(v) for v in row]
+        for what, v, raw in zip(("speed", "torque", "efficiency"), nums, row):
+            if v is None:
+                raise err(rpath, f"row {i + 1}: {what} must be a plain number in the table's unit, got {raw!r}")
+        speed, torque, eff = (float(v) for v in nums)
+        if speed < 0:
+            raise err(rpath, f"row {i + 1}: speed must be >= 0")
+        if rows and speed <= rows[-1][0]:
+            raise err(rpath, f"row {i + 1}: speeds must increase down the table")
+        if torque < 0:
+            raise err(rpath, f"row {i + 1}: torque must be >= 0")
+        if not 0 < eff <= 1:
+            raise err(rpath, f"row {i + 1}: efficiency must be in (0, 1]")
+        rows.append((speed, torque, eff))
+    if rows[0][0] != 0:
+        raise err(cpath + ("[0]",), "the first row must be at speed 0 (the run starts from rest)")
+    return MotorCurve(block["speed_unit"], block["torque_unit"], factors["speed_unit"],
+                      factors["torque_unit"], tuple(rows), desc, lines.get(path))
+
+
+@dataclass(frozen=True)
+class RangeField(Field):
+    """A Fig. 2 driving range: ``studies.fig2.ranges[k]``."""
+
+    index: int = 1
+
+    @property
+    def name(self) -> str:
+        return f"studies_fig2_range_{self.index}"
+
+    @property
+    def key(self) -> str:
+        return f"studies.fig2.ranges[{self.index - 1}]"
+
+
+def range_field(k: int) -> RangeField:
+    return RangeField(("studies", "fig2", "ranges"), f"Fig. 2 curve {k}: driving range", f"d_{k}", "length",
+                      f"{P} Fig. 2", f"Driving range of curve {k} of Fig. 2", index=k, **POS)
+
+
+# ---------------------------------------------------------------------------
+# YAML with line numbers
+# ---------------------------------------------------------------------------
+def _compose(text: str, source: str):
+    """Parse YAML text into (plain data, {key path: line})."""
+    import yaml
+
+    try:
+        loader = yaml.SafeLoader(text)
+        try:
+            root = loader.get_single_node()
+        finally:
+            loader.dispose()
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        line = mark.line + 1 if mark is not None else None
+        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        raise InputError("", f"malformed YAML: {problem}", line=line, source=source) from None
+    lines: dict = {}
+    constructor = yaml.SafeLoader("")
+
+    def walk(node, path):
+        lines[path] = node.start_mark.line + 1
+        if isinstance(node, yaml.MappingNode):
+            out = {}
+            for knode, vnode in node.value:
+                key = constructor.construct_object(knode, deep=True)
+                if not isinstance(key, str):
+                    raise InputError(".".join(path + (str(key),)), "keys must be text",
+                                     line=knode.start_mark.line + 1, source=source)
+                if key in out:
+                    raise InputError(".".join(path + (key,)), "duplicate key",
+                                     line=knode.start_mark.line + 1, source=source)
+                out[key] = walk(vnode, path + (key,))
+            return out
+        if isinstance(node, yaml.SequenceNode):
+            return [walk(v, path + (f"[{i}]",)) for i, v in enumerate(node.value)]
+        try:
+            return constructor.construct_object(node, deep=True)
+        except yaml.YAMLError as exc:
+            raise InputError(".".join(path), f"cannot read value: {exc}", line=lines[path], source=source) from None
+
+    if root is None:
+        raise InputError("", "the input file is empty", source=source)
+    return walk(root, ()), lines
+
+
+def load(path) -> Inputs:
+    """Read and validate an input file.
+
+    Raises :class:`InputError` naming the key (and line) of the first problem.
+    """
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise InputError("", f"input file not found: {path}") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError("", f"cannot read input file {path}: {exc}") from None
+    data, lines = _compose(text, path.name)
+    return from_data(data, lines, source=path.name)
+
+
+def loads(text: str, source: str = "<input>") -> Inputs:
+    """Validate YAML text (see :func:`load`)."""
+    data, lines = _compose(text, source)
+    return from_data(data, lines, source=source)
+
+
+def from_data(data, lines=None, source=None) -> Inputs:
+    """Validate already-parsed input data (nested dicts)."""
+    lines = lines or {}
+
+    def err(path, msg):
+        return InputError(".".join(p for p in path) if path else "", msg,
+                          line=lines.get(tuple(path)), source=source)
+
+    if not isinstance(data, dict):
+        raise err((), "the input file must be a mapping of sections (name, vehicle, battery, ...)")
+    for key in data:
+        if key not in TOP_LEVEL:
+            raise err((key,), f"unknown section{_suggest(key, TOP_LEVEL)}")
+    name = data.get("name")
+    if name is None:
+        raise err(("name",), "missing required key")
+    if not isinstance(name, str) or not name.strip():
+        raise err(("name",), "must be a non-empty text")
+    notes = data.get("notes")
+    if notes is not None and not isinstance(notes, str):
+        raise err(("notes",), "must be text")
+
+    inputs = Inputs(name=name, notes=notes, source=source)
+
+    # scalar sections
+    by_section: dict = {}
+    for f in FIELDS:
+        by_section.setdefault(f.path[0], {})[f.path[1]] = f
+    for section in SECTIONS:
+        if section not in data:
+            raise err((section,), "missing required section")
+        block = data[section]
+        if not isinstance(block, dict):
+            raise err((section,), "must be a mapping of keys")
+        known = by_section[section]
+        for key in block:
+            if key not in known:
+                raise err((section, key), f"unknown key{_suggest(key, known)}")
+        for key, f in known.items():
+            if key not in block or block[key] is None:
+                if f.required:
+                    raise err(f.path, "missing required key")
+                continue
+            inputs.items[f.name] = _item(f, block[key], lines.get(f.path), err)
+
+    if data.get("motor") is not None:
+        inputs.motor = _load_motor(data["motor"], lines, err)
+    _load_studies(data.get("studies"), inputs, lines, err)
+    return inputs
+
+
+def _load_studies(block, inputs: Inputs, lines, err):
+    if block is None:
+        block = {}
+    if not isinstance(block, dict):
+        raise err(("studies",), "must be a mapping of studies (fig2, fig3, fig4)")
+    for key in block:
+        if key not in STUDY_DEFAULTS:
+            raise err(("studies", key), f"unknown study{_suggest(key, STUDY_DEFAULTS)}")
+    for study, defaults in STUDY_DEFAULTS.items():
+        given = block.get(study) or {}
+        if not isinstance(given, dict):
+            raise err(("studies", study), "must be a mapping of keys")
+        for key in given:
+            if key not in defaults:
+                raise err(("studies", study, key), f"unknown key{_suggest(key, defaults)}")
+        merged = {**defaults, **{k: v for k, v in given.items() if v is not None}}
+        for f in STUDY_FIELDS:
+            if f.path[1] != study:
+                continue
+            inputs.items[f.name] = _item(f, merged[f.path[2]], lines.get(f.path), err)
+        lo_hi = [f for f in STUDY_FIELDS if f.path[1] == study and f.path[2].endswith(("_min", "_max"))]
+        lo, hi = (inputs.items[f.name] for f in lo_hi)
+        if not lo.si < hi.si:
+            raise err(hi.field.path, f"must be greater than {lo.field.key} ({lo.as_text})")
+        if study == "fig2":
+            ranges = merged["ranges"]
+            path = ("studies", "fig2", "ranges")
+            if not isinstance(ranges, list) or not ranges:
+                raise err(path, "must be a list of driving ranges, e.g. [50 mi, 100 mi]")
+            if len(ranges) > MAX_FIG2_RANGES:
+                raise err(path, f"at most {MAX_FIG2_RANGES} ranges")
+            for k, text in enumerate(ranges, start=1):
+                f = range_field(k)
+                ipath = path + (f"[{k - 1}]",)
+                item = _item(f, text, lines.get(ipath), lambda _p, m, ipath=ipath: err(ipath, m))
+                inputs.fig2_ranges.append(item)
+
+
+def _item(f: Field, raw, line, err) -> InputItem:
+    path = f.path
+    if f.dimension == "choice":
+        if not isinstance(raw, str) or raw not in f.choices:
+            raise err(path, f"must be one of {', '.join(f.choices)}, got {raw!r}")
+        return InputItem(f, raw, "", raw, line=line)
+    if f.dimension in ("number", "count"):
+        value = _plain_number(raw)
+        if value is None:
+            raise err(path, f"expected a plain number, got {raw!r}")
+        if f.dimension == "count" and not float(value).is_integer():
+            raise err(path, f"expected a whole number, got {raw!r}")
+        value = int(value) if f.dimension == "count" else float(value)
+        _check_bounds(f, value, str(raw), path, err)
+        return InputItem(f, value, "", value, line=line)
+    try:
+        q: ParsedQuantity = parse_quantity(raw, f.dimension)
+    except UnitProblem as exc:
+        raise err(path, str(exc)) from None
+    si = q.si
+    _check_bounds(f, si, f"{_fmt_number(q.value)} {q.unit}", path, err)
+    return InputItem(f, q.value, q.unit, si, factor=q.factor, slope=q.slope, line=line)
+
+
+def _plain_number(raw):
+    if isinstance(raw, bool):
+        return None
+    if isinstance(raw, (int, float)):
+        return raw if math.isfinite(raw) else None
+    if isinstance(raw, str):
+        try:
+            v = float(raw.strip())
+        except ValueError:
+            return None
+        return v if math.isfinite(v) else None
+    return None
+
+
+def _check_bounds(f: Field, si, shown, path, err):
+    lo, hi = f.lower, f.upper
+    bad_lo = lo is not None and (si <= lo if f.lower_open else si < lo)
+    bad_hi = hi is not None and (si >= hi if f.upper_open else si > hi)
+    if not (bad_lo or bad_hi):
+        return
+    raise err(path, f"{shown} is out of range: {describe_bounds(f)}")
+
+
+def describe_bounds(f: Field) -> str:
+    """Words for the allowed interval of a field, e.g. 'must be > 0'."""
+    lo, hi = f.lower, f.upper
+    if f.dimension == "angle":
+        return "must be an angle between -90 and 90 deg"
+    if lo == 0.0 and f.lower_open and hi is None:
+        return "must be positive"
+    if lo == 0.0 and f.lower_open and hi == 1.0 and not f.upper_open:
+        return "must be in (0, 1]"
+    parts = []
+    if lo is not None:
+        parts.append(f"{'>' if f.lower_open else '>='} {_fmt_number(float(lo))}")
+    if hi is not None:
+        parts.append(f"{'<' if f.upper_open else '<='} {_fmt_number(float(hi))}")
+    return "must be " + " and ".join(parts)
+
+
+def _suggest(key, known) -> str:
+    import difflib
+
+    close = difflib.get_close_matches(str(key), list(known), n=1, cutoff=0.6)
+    return f" (did you mean '{close[0]}'?)" if close else f"; expected one of: {', '.join(sorted(known))}"

@@ -1,0 +1,147 @@
+"""Unit parsing for input values, backed by pint.
+
+Every dimensional input is a string ``"<number> <unit>"``. It is parsed into
+the number as typed, the unit as typed, and a multiplicative factor to SI, so
+that the workbook can show the user's value and compute the SI value with a
+visible formula (``=C7*0.45359237``).
+
+Grades may be given as an angle (``deg``, ``rad``) or as a slope in percent
+(``6 %``, rise over run); the latter is converted with ``atan``.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass
+from functools import lru_cache
+
+_NUMBER_UNIT = re.compile(
+    r"^\s*(?P<num>[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(?P<unit>.*?)\s*$"
+)
+
+#: Dimensions evbook knows, as pint dimensionality strings, with their SI unit.
+DIMENSIONS = {
+    "mass": ("[mass]", "kg"),
+    "length": ("[length]", "m"),
+    "area": ("[length] ** 2", "m^2"),
+    "density": ("[mass] / [length] ** 3", "kg/m^3"),
+    "acceleration": ("[length] / [time] ** 2", "m/s^2"),
+    "speed": ("[length] / [time]", "m/s"),
+    "specific_energy": ("[length] ** 2 / [time] ** 2", "J/kg"),
+    "power": ("[mass] * [length] ** 2 / [time] ** 3", "W"),
+    "voltage": ("[mass] * [length] ** 2 / [time] ** 3 / [current]", "V"),
+    "time": ("[time]", "s"),
+    "angular_speed": ("1 / [time]", "rad/s"),
+    "torque": ("[mass] * [length] ** 2 / [time] ** 2", "N*m"),
+    "angle": (None, "rad"),
+}
+
+#: Units accepted for an angle (pint treats angles as dimensionless).
+ANGLE_UNITS = {"degree", "radian", "arcminute", "arcsecond", "gradian", "turn"}
+#: Units accepted for a grade given as a slope (rise/run).
+SLOPE_UNITS = {"percent"}
+
+
+@lru_cache(maxsize=1)
+def registry():
+    """The shared pint UnitRegistry (built once; building it costs ~0.3 s)."""
+    import pint
+
+    return pint.UnitRegistry()
+
+
+@dataclass(frozen=True)
+class ParsedQuantity:
+    """A number with its unit as typed and its conversion to SI.
+
+    ``si = value * factor`` unless ``slope`` is true, in which case the value
+    is a grade in percent and ``si = atan(value * factor)`` [rad].
+    """
+
+    value: float
+    unit: str
+    factor: float
+    si_unit: str
+    slope: bool = False
+
+    @property
+    def si(self) -> float:
+        if self.slope:
+            return math.atan(self.value * self.factor)
+        return self.value * self.factor
+
+
+class UnitProblem(ValueError):
+    """A value could not be read as a quantity of the wanted dimension."""
+
+
+def split_number_unit(text: str):
+    """Split ``"4000 lb"`` into ``(4000.0, "lb")``; raise UnitProblem if no number."""
+    m = _NUMBER_UNIT.match(text)
+    if not m:
+        raise UnitProblem(f"'{text}' is not '<number> <unit>'")
+    return float(m.group("num")), m.group("unit")
+
+
+def factor_to_si(unit: str, dimension: str):
+    """Return ``(factor, si_unit, slope)`` for a unit of the given dimension.
+
+    Raises UnitProblem for an unknown unit or one of another dimension.
+    """
+    import pint
+
+    ureg = registry()
+    want, si_unit = DIMENSIONS[dimension]
+    try:
+        q = ureg.Quantity(1.0, unit)
+    except (pint.errors.UndefinedUnitError, pint.errors.DefinitionSyntaxError,
+            AttributeError, TypeError, ValueError, SyntaxError, AssertionError) as exc:
+        raise UnitProblem(f"unknown unit '{unit}'") from exc
+    except Exception as exc:  # pint raises assorted errors for garbage
+        raise UnitProblem(f"unknown unit '{unit}'") from exc
+    if dimension == "angle":
+        names = {str(u) for u in q.units._units} if hasattr(q.units, "_units") else set()
+        if len(names) == 1 and names <= ANGLE_UNITS:
+            return float(q.to("radian").magnitude), si_unit, False
+        if len(names) == 1 and names <= SLOPE_UNITS:
+            return float(q.to("dimensionless").magnitude), si_unit, True
+        raise UnitProblem(
+            f"unit '{unit}' is not an angle (use deg or rad) or a slope in %")
+    if q.dimensionality != ureg.get_dimensionality(want):
+        raise UnitProblem(
+            f"unit '{unit}' is {_a(_describe(q.dimensionality))}, not {_a(dimension.replace('_', ' '))}"
+            f" (e.g. {si_unit})")
+    return float(q.to_base_units().magnitude), si_unit, False
+
+
+def _a(noun: str) -> str:
+    return ("an " if noun[:1] in "aeiou" else "a ") + noun
+
+
+def _describe(dimensionality) -> str:
+    for name, (dim, _) in DIMENSIONS.items():
+        if dim and registry().get_dimensionality(dim) == dimensionality:
+            return name.replace("_", " ")
+    text = str(dimensionality)
+    return "dimensionless number" if text == "dimensionless" else f"quantity of {text}"
+
+
+def parse_quantity(text, dimension: str) -> ParsedQuantity:
+    """Parse ``"<number> <unit>"`` as a quantity of ``dimension``.
+
+    Raises UnitProblem with a message fit for the user.
+    """
+    if isinstance(text, bool) or not isinstance(text, (str, int, float)):
+        raise UnitProblem(f"expected '<number> <unit>', got {text!r}")
+    if isinstance(text, (int, float)):
+        raise UnitProblem(
+            f"{text!r} has no unit; write it as '<number> <unit>' (e.g. '{text} {DIMENSIONS[dimension][1]}')")
+    value, unit = split_number_unit(text)
+    if not math.isfinite(value):
+        raise UnitProblem(f"'{text}' is not a finite number")
+    if not unit:
+        raise UnitProblem(
+            f"'{text}' has no unit; write it as '<number> <unit>' (e.g. '{text.strip()} {DIMENSIONS[dimension][1]}')")
+    factor, si_unit, slope = factor_to_si(unit, dimension)
+    return ParsedQuantity(value, unit, factor, si_unit, slope)

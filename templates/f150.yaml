@@ -1,0 +1,68 @@
+# Ford F-150 battery-electric conversion: the vehicle of the paper
+# "Requirement Development for Electrical Vehicles Using Simulation Tools".
+# Every dimensional value is "<number> <unit>" (any unit pint knows);
+# dimensionless values are plain numbers. Build with:  evbook build templates/f150.yaml
+name: Ford F-150 BEV conversion
+notes: Parameters from the paper (Sections II and III). The motor curve is a representative AC induction motor, an assumption; the paper's Figure 6 data are not published.
+vehicle:
+  mass: 4000 lb                 # W0: with motor, without engine, transmission, battery
+  frontal_area: 34 ft^2
+  drag_coefficient: 0.45
+  lift_coefficient: 0.4
+  rolling_resistance_coefficient: 0.015
+  wheelbase: 126 in
+  cg_height: 1 m
+  drag_height: 1.1 m
+  front_weight_fraction: 0.55
+  wheel_radius: 0.351 m
+  driven_axle: rear
+environment:
+  air_density: 0.00236 slug/ft^3
+  gravity: 9.80665 m/s^2
+  road_friction_coefficient: 0.95
+  grade: 0 deg                  # theta: incline for cruise and acceleration
+battery:
+  mass: 1000 lb
+  specific_energy: 0.5 MJ/kg
+  max_power: 140 kW
+  voltage: 300 V
+drivetrain:
+  efficiency: 0.75              # eta: battery-to-wheel delivery efficiency
+  gear_ratio: 10
+requirements:
+  range: 100 mi
+  range_speed: 40 mph
+  average_grade: 0 deg          # theta*: average slope of the trip
+  cruise_speed: 80 mph
+  zero_to_sixty: 10 s
+motor:
+  description: >-
+    Representative AC induction motor (an assumption: the paper's Figure 6 data
+    are not given): 350 N*m constant torque up to a 3500 rpm base speed
+    (128 kW), then roughly constant power to a 12000 rpm limit.
+  speed_unit: rpm
+  torque_unit: N*m
+  curve:                        # [speed, maximum torque, efficiency]
+    - [0, 350, 0.70]
+    - [1000, 350, 0.85]
+    - [2000, 350, 0.90]
+    - [3500, 350, 0.92]
+    - [4500, 272, 0.93]
+    - [6000, 204, 0.93]
+    - [8000, 153, 0.92]
+    - [10000, 122, 0.91]
+    - [12000, 95, 0.89]
+studies:                        # sweeps behind the paper's figures
+  fig2:                         # minimum battery mass vs specific energy, at requirements.range_speed
+    ranges: [50 mi, 100 mi, 150 mi, 200 mi]
+    battery_mass_min: 200 lb
+    battery_mass_max: 4000 lb
+    points: 39
+  fig3:                         # motor power vs maximum cruise speed
+    speed_min: 20 mph
+    speed_max: 100 mph
+    points: 17
+  fig4:                         # motor and battery power vs battery mass, at requirements.cruise_speed
+    battery_mass_min: 500 lb
+    battery_mass_max: 1500 lb
+    points: 11
