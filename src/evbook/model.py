@@ -1,0 +1,204 @@
+"""The steady-state model of a vehicle: every value the workbook shows.
+
+:func:`steady_state` evaluates the paper's Section II (equations 1-16 and the
+maximum-cruise-speed requirements) for a dict of SI inputs, by name, with the
+physics functions of :mod:`evbook.roadload` and :mod:`evbook.energy`. The
+workbook writer caches these values in the formula cells; an independent
+spreadsheet engine must reproduce them from the formulas.
+
+Result keys that are also defined names in the workbook keep that name. SI
+inside, except the *output* values the Requirements sheet reports in the units
+of their contract (kW, A, kWh, km, kg, MJ/kg).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from . import energy, roadload
+
+#: Unit conversions used for display (exact by definition).
+W_PER_HP = 745.6998715822702      # mechanical horsepower, 550 ft*lbf/s
+M_PER_MI = 1609.344
+KG_PER_LB = 0.45359237
+J_PER_KWH = 3.6e6
+MPS_PER_MPH = 0.44704
+MPS_PER_KMH = 1 / 3.6
+
+
+def infeasible_text(bound_m: float) -> str:
+    """Words for a range at or beyond the eq. 14 bound (the cell shows this)."""
+    return f"infeasible: range exceeds the {bound_m / 1000:.0f} km bound"
+
+
+def steady_state(si: dict) -> dict:
+    """Evaluate equations 1-16 and the cruise requirements.
+
+    Parameters
+    ----------
+    si : dict
+        SI input values by name (see :attr:`evbook.inputs.Inputs.si`).
+
+    Returns
+    -------
+    dict
+        Intermediate and final results by name, in SI (N, W, J, m, kg, J/kg)
+        unless the name is one of the output names (see :data:`OUTPUTS`).
+    """
+    g = si["environment_gravity"]
+    rho = si["environment_air_density"]
+    cd = si["vehicle_drag_coefficient"]
+    area = si["vehicle_frontal_area"]
+    fr = si["vehicle_rolling_resistance_coefficient"]
+    m0 = si["vehicle_mass"]
+    mb = si["battery_mass"]
+    eta = si["drivetrain_efficiency"]
+    dse = si["battery_specific_energy"]
+    d = si["requirements_range"]
+    v_cruise = si["requirements_cruise_speed"]
+    v_range = si["requirements_range_speed"]
+    theta = si["environment_grade"]
+    theta_avg = si["requirements_average_grade"]
+
+    r: dict = {}
+    r["total_mass"] = energy.total_mass(m0, mb)                               # eq. 12
+    r["total_weight"] = r["total_mass"] * g                                   # W = m g
+    r["rolling_resistance"] = roadload.rolling_resistance_force(fr, r["total_mass"], g)   # eq. 3
+    # maximum cruise speed
+    r["cruise_grade_force"] = roadload.grade_force(r["total_mass"], g, theta)             # eq. 1
+    r["cruise_drag_force"] = roadload.aerodynamic_drag(rho, v_cruise, cd, area)          # eq. 2
+    r["cruise_road_load"] = r["cruise_drag_force"] + r["rolling_resistance"] + r["cruise_grade_force"]
+    r["cruise_wheel_power"] = roadload.road_load_power(r["cruise_road_load"], v_cruise)   # eq. 4
+    r["cruise_battery_draw"] = r["cruise_wheel_power"] / eta
+    # driving range
+    r["range_drag_force"] = roadload.aerodynamic_drag(rho, v_range, cd, area)            # eq. 2
+    r["range_grade_force"] = roadload.grade_force(r["total_mass"], g, theta_avg)          # W_x*, eq. 6
+    r["range_road_load"] = r["range_drag_force"] + r["rolling_resistance"] + r["range_grade_force"]
+    r["trip_energy"] = energy.trip_energy(r["range_road_load"], d)                      # eqs. 6-7
+    r["available_energy"] = energy.available_energy(dse, mb, eta)                       # eq. 8
+    r["max_distance"] = energy.max_distance(eta, mb, dse, r["range_road_load"])          # eq. 11
+    r["resistance_per_mass"] = g * (math.sin(theta_avg) + fr)                          # eq. 13 term
+    r["range_feasible"] = bool(d * r["resistance_per_mass"] < eta * dse)               # eq. 14
+    bound = float(energy.distance_bound(eta, dse, fr, theta_avg, g))                   # eq. 14
+    r["distance_bound"] = bound if math.isfinite(bound) else "none: the trip descends faster than rolling resistance"
+    mass_needed = float(energy.required_battery_mass(d, r["range_drag_force"], fr, theta_avg, m0, eta, dse, g))
+    r["required_battery_mass"] = mass_needed if r["range_feasible"] else infeasible_text(bound)   # eq. 15
+    r["required_specific_energy"] = float(energy.required_specific_energy(
+        d, r["range_drag_force"], fr, theta_avg, m0, mb, eta, g))                      # eq. 16
+
+    # outputs, in the units of the output-name contract
+    o = {}
+    o["cruise_motor_power"] = r["cruise_wheel_power"] / 1000.0
+    o["cruise_battery_power"] = r["cruise_battery_draw"] / 1000.0
+    o["cruise_battery_current"] = r["cruise_battery_draw"] / si["battery_voltage"]
+    o["range_trip_energy"] = r["trip_energy"] / J_PER_KWH
+    o["range_max_distance"] = r["max_distance"] / 1000.0
+    o["range_distance_bound"] = bound / 1000.0 if math.isfinite(bound) else r["distance_bound"]
+    o["range_required_battery_mass"] = r["required_battery_mass"]
+    o["range_required_specific_energy"] = r["required_specific_energy"] / 1e6
+    r.update(o)
+    r.update(_requirement_checks(si, r))
+    return r
+
+
+#: Output names (a contract read by CI and other tools) with their units.
+OUTPUTS = {
+    "cruise_motor_power": "kW",
+    "cruise_battery_power": "kW",
+    "cruise_battery_current": "A",
+    "range_trip_energy": "kWh",
+    "range_max_distance": "km",
+    "range_distance_bound": "km",
+    "range_required_battery_mass": "kg",
+    "range_required_specific_energy": "MJ/kg",
+}
+
+
+def _requirement_checks(si, r) -> dict:
+    """Candidate values, margins and PASS/FAIL of the Requirements sheet."""
+    out = {}
+    feasible = r["range_feasible"]
+    status = lambda ok: "PASS" if ok else "FAIL"  # noqa: E731
+    out["cand_battery_power"] = si["battery_max_power"] / 1000.0
+    out["margin_battery_power"] = out["cand_battery_power"] - r["cruise_battery_power"]
+    out["status_battery_power"] = status(out["margin_battery_power"] >= 0)
+    out["cand_battery_current"] = si["battery_max_power"] / si["battery_voltage"]
+    out["margin_battery_current"] = out["cand_battery_current"] - r["cruise_battery_current"]
+    out["status_battery_current"] = status(out["margin_battery_current"] >= 0)
+    out["cand_energy"] = r["available_energy"] / J_PER_KWH
+    out["margin_energy"] = out["cand_energy"] - r["range_trip_energy"]
+    out["status_energy"] = status(out["margin_energy"] >= 0)
+    out["target_range_km"] = si["requirements_range"] / 1000.0
+    out["margin_max_distance"] = r["range_max_distance"] - out["target_range_km"]
+    out["status_max_distance"] = status(out["margin_max_distance"] >= 0)
+    out["margin_distance_bound"] = (r["range_distance_bound"] - out["target_range_km"]
+                                    if isinstance(r["range_distance_bound"], float) else "n/a")
+    out["status_distance_bound"] = status(feasible)
+    out["cand_battery_mass"] = si["battery_mass"]
+    out["margin_battery_mass"] = (si["battery_mass"] - r["range_required_battery_mass"]) if feasible else "n/a"
+    out["status_battery_mass"] = status(r["max_distance"] >= si["requirements_range"])
+    out["cand_specific_energy"] = si["battery_specific_energy"] / 1e6
+    out["margin_specific_energy"] = out["cand_specific_energy"] - r["range_required_specific_energy"]
+    out["status_specific_energy"] = status(out["margin_specific_energy"] >= 0)
+    return out
+
+
+def sweep_positions(points: int) -> np.ndarray:
+    """Grid positions 0..1 of a sweep with ``points`` rows."""
+    return np.arange(points) / (points - 1)
+
+
+def fig2_sweep(si: dict, ranges: list) -> dict:
+    """Fig. 2: specific energy needed (eq. 16) vs battery mass, per range.
+
+    The curve of minimum battery mass against specific energy (eq. 15) is the
+    same curve as the specific energy needed at each battery mass (eq. 16), so
+    the table steps the battery mass and reports D_se; it never meets the
+    eq. 14 asymptote (no infeasible cells).
+
+    Returns battery masses [kg] and, per range, specific energies [MJ/kg].
+    """
+    s = sweep_positions(int(si["studies_fig2_points"]))
+    lo, hi = si["studies_fig2_battery_mass_min"], si["studies_fig2_battery_mass_max"]
+    mb = lo + (hi - lo) * s
+    drag = roadload.aerodynamic_drag(si["environment_air_density"], si["requirements_range_speed"],
+                                     si["vehicle_drag_coefficient"], si["vehicle_frontal_area"])
+    dse = [energy.required_specific_energy(d, drag, si["vehicle_rolling_resistance_coefficient"],
+                                           si["requirements_average_grade"], si["vehicle_mass"], mb,
+                                           si["drivetrain_efficiency"], si["environment_gravity"]) / 1e6
+           for d in ranges]
+    return {"position": s, "battery_mass": mb, "specific_energy": dse}
+
+
+def fig3_sweep(si: dict) -> dict:
+    """Fig. 3: motor (wheel) and battery power [kW] vs maximum cruise speed (eq. 4)."""
+    s = sweep_positions(int(si["studies_fig3_points"]))
+    lo, hi = si["studies_fig3_speed_min"], si["studies_fig3_speed_max"]
+    v = lo + (hi - lo) * s
+    mass = energy.total_mass(si["vehicle_mass"], si["battery_mass"])
+    g = si["environment_gravity"]
+    load = (roadload.aerodynamic_drag(si["environment_air_density"], v, si["vehicle_drag_coefficient"],
+                                      si["vehicle_frontal_area"])
+            + roadload.rolling_resistance_force(si["vehicle_rolling_resistance_coefficient"], mass, g)
+            + roadload.grade_force(mass, g, si["environment_grade"]))
+    p = roadload.road_load_power(load, v) / 1000.0
+    return {"position": s, "speed": v, "motor_power": p, "battery_power": p / si["drivetrain_efficiency"]}
+
+
+def fig4_sweep(si: dict) -> dict:
+    """Fig. 4: motor and battery power [kW] at the cruise speed vs battery mass."""
+    s = sweep_positions(int(si["studies_fig4_points"]))
+    lo, hi = si["studies_fig4_battery_mass_min"], si["studies_fig4_battery_mass_max"]
+    mb = lo + (hi - lo) * s
+    mass = energy.total_mass(si["vehicle_mass"], mb)
+    g = si["environment_gravity"]
+    v = si["requirements_cruise_speed"]
+    load = (roadload.aerodynamic_drag(si["environment_air_density"], v, si["vehicle_drag_coefficient"],
+                                      si["vehicle_frontal_area"])
+            + roadload.rolling_resistance_force(si["vehicle_rolling_resistance_coefficient"], mass, g)
+            + roadload.grade_force(mass, g, si["environment_grade"]))
+    p = roadload.road_load_power(load, v) / 1000.0
+    return {"position": s, "battery_mass": mb, "total_mass": mass, "motor_power": p,
+            "battery_power": p / si["drivetrain_efficiency"]}

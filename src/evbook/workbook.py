@@ -1,0 +1,828 @@
+"""Write the requirements workbook.
+
+The steady-state model (paper eqs. 1-16) is written as live formulas over
+named input cells, each formula carrying the value :mod:`evbook.model`
+computed in Python as its cached result. The writer does no physics: every
+number it writes comes from the model; every formula it writes is the same
+equation over defined names, so that an independent engine recomputing the
+formulas must reproduce the model.
+
+Sheets: Key, Inputs, SteadyState, Requirements, Sweeps, Checks (and the
+dynamic sheets, where the input has a motor).
+"""
+
+from __future__ import annotations
+
+import datetime
+import io
+import math
+import os
+import tempfile
+import warnings
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import xlsxwriter
+from xlsxwriter.utility import xl_col_to_name, xl_rowcol_to_cell
+
+from . import __version__, model
+from .errors import EvbookError
+from .inputs import Field, InputItem, Inputs, describe_bounds
+
+#: A fixed creation date so that the same input gives the same bytes.
+FIXED_CREATED = datetime.datetime(2020, 1, 1, 0, 0, 0)
+
+SHEET_KEY = "Key"
+SHEET_INPUTS = "Inputs"
+SHEET_CALC = "SteadyState"
+SHEET_REQ = "Requirements"
+SHEET_SWEEPS = "Sweeps"
+SHEET_CHECKS = "Checks"
+
+COLOURS = {
+    "input_fill": "#FFF2CC", "input_font": "#0000FF",
+    "formula_fill": "#FFFFFF", "formula_font": "#000000",
+    "python_fill": "#E4DFEC", "python_font": "#5B2C83",
+    "check_ok": "#C6EFCE", "check_bad": "#FFC7CE",
+    "header_fill": "#D9D9D9",
+}
+
+
+class WorkbookError(EvbookError):
+    """The workbook could not be written."""
+
+
+@dataclass
+class Book:
+    """An xlsxwriter workbook with defined-name bookkeeping and formats."""
+
+    wb: xlsxwriter.Workbook
+    names: dict = field(default_factory=dict)       # defined name -> "'Sheet'!$D$5"
+    formula_count: int = 0
+
+    def __post_init__(self):
+        wb = self.wb
+        wb.set_properties({"title": "evbook requirements workbook", "created": FIXED_CREATED,
+                           "comments": f"Written by evbook {__version__}"})
+        c = COLOURS
+        f = wb.add_format
+        self.f_title = f({"bold": True, "font_size": 14})
+        self.f_subtitle = f({"bold": True, "font_size": 11})
+        self.f_header = f({"bold": True, "bg_color": c["header_fill"], "bottom": 1, "text_wrap": True,
+                           "valign": "top"})
+        self.f_text = f({"valign": "top"})
+        self.f_wrap = f({"text_wrap": True, "valign": "top"})
+        self.f_name = f({"italic": True, "font_color": "#595959"})
+        self.f_input = f({"bg_color": c["input_fill"], "font_color": c["input_font"], "border": 1,
+                          "border_color": "#BFBFBF"})
+        self.f_input_text = f({"bg_color": c["input_fill"], "font_color": c["input_font"], "border": 1,
+                               "border_color": "#BFBFBF"})
+        self.f_formula = f({"num_format": "#,##0.0000"})
+        self.f_formula_gen = f({"num_format": "General"})
+        self.f_output = f({"num_format": "#,##0.00", "bold": True})
+        self.f_python = f({"bg_color": c["python_fill"], "font_color": c["python_font"],
+                           "num_format": "#,##0.0000"})
+        self.f_layout = f({"font_color": "#7F7F7F", "num_format": "0.0000"})
+        self.f_check = f({"bold": True, "align": "center"})
+        self.f_ok = f({"bg_color": c["check_ok"], "font_color": "#006100"})
+        self.f_bad = f({"bg_color": c["check_bad"], "font_color": "#9C0006"})
+
+    # -- names -----------------------------------------------------------------
+    def define(self, name: str, sheet: str, row: int, col: int, last_row: int | None = None):
+        """Define ``name`` for a cell (or a column range down to ``last_row``)."""
+        ref = f"'{sheet}'!{xl_rowcol_to_cell(row, col, True, True)}"
+        if last_row is not None:
+            ref += f":{xl_rowcol_to_cell(last_row, col, True, True)}"
+        if name in self.names:
+            raise WorkbookError(f"defined name {name} used twice")
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            ok = self.wb.define_name(name, "=" + ref)
+        if ok == -1:
+            raise WorkbookError(f"invalid defined name {name!r}")
+        self.names[name] = ref
+
+    def formula(self, ws, row, col, formula: str, value, fmt=None):
+        """Write a formula with its Python-computed cached value."""
+        if isinstance(value, float) and not math.isfinite(value):
+            raise WorkbookError(f"non-finite value for {ws.name}!{xl_rowcol_to_cell(row, col)}: {formula}")
+        if hasattr(value, "item"):          # numpy scalar
+            value = value.item()
+        ws.write_formula(row, col, formula, fmt, value)
+        self.formula_count += 1
+
+    def master_banner(self, ws, title: str, checks_value: bool):
+        """Title row and the master check, at the top of every sheet."""
+        ws.write_string(0, 0, title, self.f_title)
+        ws.write_string(1, 0, "Master check (all model checks):", self.f_name)
+        self.formula(ws, 1, 1, "=checks_master", checks_value, self.f_check)
+        ws.conditional_format(1, 1, 1, 1, {"type": "cell", "criteria": "==", "value": "TRUE",
+                                           "format": self.f_ok})
+        ws.conditional_format(1, 1, 1, 1, {"type": "cell", "criteria": "==", "value": "FALSE",
+                                           "format": self.f_bad})
+
+
+# ---------------------------------------------------------------------------
+def _si_formula(cell: str, item: InputItem) -> str:
+    """The SI value of an input cell as a formula of that cell."""
+    f = item.field
+    if f.dimension == "choice" or not item.unit:
+        return f"={cell}"
+    if item.slope:
+        return f"=ATAN({cell}*{item.factor!r})"
+    if item.factor == 1.0:
+        return f"={cell}*1"
+    return f"={cell}*{item.factor!r}"
+
+
+def _validity_formula(name: str, f: Field) -> str:
+    """A TRUE/FALSE formula: the named SI value is within the field's bounds."""
+    if f.dimension == "choice":
+        opts = ",".join(f'{name}="{c}"' for c in f.choices)
+        return f"=OR({opts})"
+    conds = []
+    if f.lower is not None:
+        conds.append(f"{name}{'>' if f.lower_open else '>='}{f.lower!r}")
+    if f.upper is not None:
+        conds.append(f"{name}{'<' if f.upper_open else '<='}{f.upper!r}")
+    if f.dimension == "count":
+        conds.append(f"{name}=INT({name})")
+    test = conds[0] if len(conds) == 1 else f"AND({','.join(conds)})"
+    return f"=IF(ISNUMBER({name}),{test},FALSE)"
+
+
+def _validity_value(item: InputItem) -> bool:
+    f, v = item.field, item.si
+    if f.dimension == "choice":
+        return v in f.choices
+    ok = True
+    if f.lower is not None:
+        ok &= v > f.lower if f.lower_open else v >= f.lower
+    if f.upper is not None:
+        ok &= v < f.upper if f.upper_open else v <= f.upper
+    return bool(ok)
+
+
+def _user_bounds_formula(cell: str, item: InputItem) -> str | None:
+    """Data-validation formula over the user's cell (bounds in the user's unit)."""
+    f = item.field
+    if f.dimension == "choice":
+        return None
+    conds = [f"ISNUMBER({cell})"]
+    if item.slope:
+        return f"=ISNUMBER({cell})"
+    factor = item.factor if item.unit else 1.0
+    for bound, is_open, op_open, op_closed in ((f.lower, f.lower_open, ">", ">="),
+                                               (f.upper, f.upper_open, "<", "<=")):
+        if bound is not None:
+            conds.append(f"{cell}{op_open if is_open else op_closed}{bound / factor!r}")
+    if f.dimension == "count":
+        conds.append(f"{cell}=INT({cell})")
+    return f"=AND({','.join(conds)})"
+
+
+class Writer:
+    """Lays out the sheets of one workbook from the inputs and model results."""
+
+    def __init__(self, book: Book, inputs: Inputs, results: dict, dynamic=None):
+        self.b = book
+        self.inputs = inputs
+        self.si = inputs.si
+        self.r = results
+        self.dynamic = dynamic
+        self.checks_value = True
+        wb = book.wb
+        # sheet order: the key first, then by role
+        self.ws_key = wb.add_worksheet(SHEET_KEY)
+        self.ws_inputs = wb.add_worksheet(SHEET_INPUTS)
+        self.ws_calc = wb.add_worksheet(SHEET_CALC)
+        self.ws_req = wb.add_worksheet(SHEET_REQ)
+        self.ws_sweeps = wb.add_worksheet(SHEET_SWEEPS)
+        self.ws_checks = wb.add_worksheet(SHEET_CHECKS)
+        self.input_cells: dict = {}       # name -> (row, col) of the user's value cell
+
+    # ------------------------------------------------------------------ inputs
+    def write_inputs(self):
+        b, ws = self.b, self.ws_inputs
+        ws.set_column("A:A", 52)
+        ws.set_column("B:B", 10)
+        ws.set_column("C:C", 12)
+        ws.set_column("D:D", 11)
+        ws.set_column("E:E", 16)
+        ws.set_column("F:F", 9)
+        ws.set_column("G:G", 40)
+        ws.set_column("H:H", 46)
+        ws.write_string(3, 0, "Edit the yellow cells (column C, in the unit of column D). Column E converts to SI; "
+                        "its defined name is the YAML path joined by underscores.", b.f_name)
+        headers = ["Quantity", "Symbol", "Value (as given)", "Unit (as given)", "SI value", "SI unit",
+                   "YAML key = defined name of the SI cell", "Source in the paper"]
+        row = 5
+        for col, h in enumerate(headers):
+            ws.write_string(row, col, h, b.f_header)
+        ws.freeze_panes(row + 1, 0)
+        row += 1
+        section = None
+        for item in self.inputs.all_items():
+            f = item.field
+            sec = f.path[0] if f.path[0] != "studies" else f"studies.{f.path[1]}"
+            if sec != section:
+                section = sec
+                ws.write_string(row, 0, sec, b.f_subtitle)
+                row += 1
+            self._input_row(row, item)
+            row += 1
+        self.inputs_end_row = row
+
+    def _input_row(self, row: int, item: InputItem):
+        b, ws = self.b, self.ws_inputs
+        f = item.field
+        ws.write_string(row, 0, f.label, b.f_text)
+        ws.write_string(row, 1, f.symbol, b.f_text)
+        cell = xl_rowcol_to_cell(row, 2)
+        if f.dimension == "choice":
+            ws.write_string(row, 2, item.value, b.f_input_text)
+            ws.data_validation(row, 2, row, 2, {
+                "validate": "list", "source": list(f.choices),
+                "error_title": "Invalid input", "error_message": f"{f.key} must be one of {', '.join(f.choices)}"})
+        else:
+            ws.write_number(row, 2, item.value, b.f_input)
+            vf = _user_bounds_formula(cell, item)
+            ws.data_validation(row, 2, row, 2, {
+                "validate": "custom", "value": vf, "ignore_blank": False,
+                "error_title": "Invalid input",
+                "error_message": f"{f.key} {describe_bounds(f)} (in {item.unit or 'plain numbers'})"[:255]})
+        ws.write_comment(row, 2, f"{f.key}: {f.description}", {"x_scale": 2, "y_scale": 1})
+        ws.write_string(row, 3, item.unit, b.f_text)
+        b.formula(ws, row, 4, _si_formula(cell, item), item.si, b.f_formula_gen)
+        ws.write_string(row, 5, item.si_unit, b.f_text)
+        ws.write_string(row, 6, f"{f.key}  =  {item.name}", b.f_name)
+        ws.write_string(row, 7, f.source, b.f_text)
+        b.define(item.name, SHEET_INPUTS, row, 4)
+        self.input_cells[item.name] = (row, 2)
+
+    # ----------------------------------------------------------- steady state
+    def write_steady_state(self):
+        b, ws, r = self.b, self.ws_calc, self.r
+        ws.set_column("A:A", 50)
+        ws.set_column("B:B", 10)
+        ws.set_column("C:C", 34)
+        ws.set_column("D:D", 18)
+        ws.set_column("E:E", 8)
+        ws.set_column("F:F", 28)
+        ws.set_column("G:G", 60)
+        headers = ["Quantity", "Symbol", "Equation", "Value", "Unit", "Defined name", "Note"]
+        row = 3
+        for col, h in enumerate(headers):
+            ws.write_string(row, col, h, b.f_header)
+        ws.freeze_panes(row + 1, 0)
+        row += 1
+        rows = self._steady_rows()
+        for block, items in rows:
+            ws.write_string(row, 0, block, b.f_subtitle)
+            row += 1
+            for (name, label, symbol, eq, formula, unit, note) in items:
+                ws.write_string(row, 0, label, b.f_text)
+                ws.write_string(row, 1, symbol, b.f_text)
+                ws.write_string(row, 2, eq, b.f_text)
+                value = r[name]
+                fmt = b.f_formula_gen if isinstance(value, (bool, str)) else b.f_formula
+                b.formula(ws, row, 3, formula, value, fmt)
+                ws.write_string(row, 4, unit, b.f_text)
+                ws.write_string(row, 5, name, b.f_name)
+                if note:
+                    ws.write_string(row, 6, note, b.f_text)
+                b.define(name, SHEET_CALC, row, 3)
+                row += 1
+            row += 1
+
+    @staticmethod
+    def _steady_rows():
+        """(block, [(name, label, symbol, equation, formula, unit, note)]) of the SteadyState sheet."""
+        drag = ("=0.5*environment_air_density*{v}^2*vehicle_drag_coefficient*vehicle_frontal_area")
+        return [
+            ("Vehicle (paper eqs. 3, 12)", [
+                ("total_mass", "Vehicle mass with battery", "W", "eq. 12: W = W0 + W_b",
+                 "=vehicle_mass+battery_mass", "kg", ""),
+                ("total_weight", "Vehicle weight", "m g", "W = m g",
+                 "=total_mass*environment_gravity", "N", ""),
+                ("rolling_resistance", "Rolling resistance", "R_x", "eq. 3: R_x = f_r W",
+                 "=vehicle_rolling_resistance_coefficient*total_weight", "N",
+                 "Static weight, as in the paper (eqs. 3 and 13-16)"),
+            ]),
+            ("Maximum cruise speed: rated power (paper eqs. 1, 2, 4)", [
+                ("cruise_grade_force", "Grade force at the cruise grade", "W_x", "eq. 1: W_x = W sin(theta)",
+                 "=total_weight*SIN(environment_grade)", "N", ""),
+                ("cruise_drag_force", "Aerodynamic drag at the cruise speed", "D_A",
+                 "eq. 2: D_A = 1/2 rho V^2 C_D A", drag.format(v="requirements_cruise_speed"), "N", ""),
+                ("cruise_road_load", "Road load at the cruise speed", "D_A+R_x+W_x", "eq. 4 (sum of forces)",
+                 "=cruise_drag_force+rolling_resistance+cruise_grade_force", "N", ""),
+                ("cruise_wheel_power", "Motor power to hold the cruise speed", "P_m",
+                 "eq. 4: P = (D_A+R_x+W_x) V", "=cruise_road_load*requirements_cruise_speed", "W",
+                 "Rated (continuous) motor power requirement"),
+                ("cruise_battery_draw", "Battery power at the cruise speed", "P_b", "P_b = P_m / eta (Sec. II)",
+                 "=cruise_wheel_power/drivetrain_efficiency", "W", "Rated battery power requirement"),
+            ]),
+            ("Driving range at constant speed (paper eqs. 2, 3, 6-16)", [
+                ("range_drag_force", "Aerodynamic drag at the range speed", "D_A",
+                 "eq. 2: D_A = 1/2 rho V^2 C_D A", drag.format(v="requirements_range_speed"), "N", ""),
+                ("range_grade_force", "Grade force of the average slope", "W_x*", "eq. 6: W_x* = W sin(theta*)",
+                 "=total_weight*SIN(requirements_average_grade)", "N", ""),
+                ("range_road_load", "Road load over the trip", "D_A+R_x+W_x*", "eq. 6 (sum of forces)",
+                 "=range_drag_force+rolling_resistance+range_grade_force", "N", ""),
+                ("trip_energy", "Trip energy at the wheels", "E", "eqs. 6-7: E = (D_A+R_x+W_x*) d",
+                 "=range_road_load*requirements_range", "J", ""),
+                ("available_energy", "Energy the battery delivers", "E_T", "eq. 8: E_T = D_se W_b eta",
+                 "=battery_specific_energy*battery_mass*drivetrain_efficiency", "J", ""),
+                ("max_distance", "Maximum distance with the candidate battery", "d_max",
+                 "eq. 11: d_max = eta W_b D_se / (D_A+R_x+W_x*)",
+                 "=drivetrain_efficiency*battery_mass*battery_specific_energy/range_road_load", "m", ""),
+                ("resistance_per_mass", "Grade and rolling resistance per unit mass", "g(sin theta*+f_r)",
+                 "eq. 13 term", "=environment_gravity*(SIN(requirements_average_grade)"
+                 "+vehicle_rolling_resistance_coefficient)", "N/kg", ""),
+                ("range_feasible", "Range below the eq. 14 bound?", "d < d_bound",
+                 "eq. 14: d g (sin theta*+f_r) < eta D_se",
+                 "=requirements_range*resistance_per_mass<drivetrain_efficiency*battery_specific_energy", "-",
+                 "TRUE when some battery mass reaches the range"),
+                ("distance_bound", "Range with an infinitely heavy battery", "d_bound",
+                 "eq. 14: d_bound = eta D_se / (g (sin theta*+f_r))",
+                 '=IF(resistance_per_mass>0,drivetrain_efficiency*battery_specific_energy/resistance_per_mass,'
+                 '"none: the trip descends faster than rolling resistance")', "m", ""),
+                ("required_battery_mass", "Minimum battery mass for the range", "W_b,min",
+                 "eq. 15: W_b >= d (D_A + g(sin theta*+f_r) W0) / (eta D_se - d g(sin theta*+f_r))",
+                 '=IF(range_feasible,requirements_range*(range_drag_force+resistance_per_mass*vehicle_mass)'
+                 '/(drivetrain_efficiency*battery_specific_energy-requirements_range*resistance_per_mass),'
+                 '"infeasible: range exceeds the "&TEXT(distance_bound/1000,"0")&" km bound")', "kg", ""),
+                ("required_specific_energy", "Minimum specific energy at the candidate battery mass", "D_se,min",
+                 "eq. 16: D_se >= [D_A/W_b + g(f_r+sin theta*)(1+W0/W_b)] d / eta",
+                 "=(range_drag_force/battery_mass+resistance_per_mass*(1+vehicle_mass/battery_mass))"
+                 "*requirements_range/drivetrain_efficiency", "J/kg", ""),
+            ]),
+        ]
+
+    # ------------------------------------------------------------ requirements
+    def write_requirements(self):
+        b, ws, r = self.b, self.ws_req, self.r
+        ws.set_column("A:A", 34)
+        ws.set_column("B:B", 14)
+        ws.set_column("C:C", 8)
+        ws.set_column("D:D", 44)
+        ws.set_column("E:E", 30)
+        ws.set_column("F:F", 8)
+        ws.set_column("G:G", 13)
+        ws.set_column("H:H", 8)
+        ws.set_column("I:I", 14)
+        ws.set_column("J:J", 14)
+        ws.set_column("K:K", 9)
+        ws.set_column("L:L", 30)
+        headers = ["Vehicle requirement", "Target", "Unit", "Component requirement (defined name)", "Required",
+                   "Unit", "US units", "Unit", "Candidate", "Margin", "Status", "Candidate is"]
+        row = 3
+        for col, h in enumerate(headers):
+            ws.write_string(row, col, h, b.f_header)
+        ws.freeze_panes(row + 1, 0)
+        row += 1
+        kw_hp = f"/{model.W_PER_HP / 1000!r}"
+        cruise_target = ("=requirements_cruise_speed*3.6", self.si["requirements_cruise_speed"] * 3.6, "km/h")
+        range_target = ("=requirements_range/1000", r["target_range_km"], "km")
+        rows = [
+            ("Maximum cruise speed", cruise_target, "cruise_motor_power", "Rated motor power (eq. 4)",
+             "=cruise_wheel_power/1000", "kW", (kw_hp, "hp"), None, None, None, "no motor rating given"),
+            ("Maximum cruise speed", cruise_target, "cruise_battery_power", "Rated battery power (P_m / eta)",
+             "=cruise_battery_draw/1000", "kW", (kw_hp, "hp"),
+             ("=battery_max_power/1000", "cand_battery_power"),
+             ("margin_battery_power", "=req_cand_battery_power-cruise_battery_power"),
+             ("status_battery_power", '=IF(req_margin_battery_power>=0,"PASS","FAIL")'),
+             "battery.max_power"),
+            ("Maximum cruise speed", cruise_target, "cruise_battery_current",
+             "Battery current at the pack voltage (P_b / U)", "=cruise_battery_draw/battery_voltage", "A", None,
+             ("=battery_max_power/battery_voltage", "cand_battery_current"),
+             ("margin_battery_current", "=req_cand_battery_current-cruise_battery_current"),
+             ("status_battery_current", '=IF(req_margin_battery_current>=0,"PASS","FAIL")'),
+             "battery.max_power / battery.voltage"),
+            ("Driving range", range_target, "range_trip_energy", "Trip energy at the wheels (eqs. 6-7)",
+             "=trip_energy/3600000", "kWh", None,
+             ("=available_energy/3600000", "cand_energy"),
+             ("margin_energy", "=req_cand_energy-range_trip_energy"),
+             ("status_energy", '=IF(req_margin_energy>=0,"PASS","FAIL")'),
+             "energy delivered, eq. 8"),
+            ("Driving range", range_target, "range_max_distance", "Maximum distance with the battery (eq. 11)",
+             "=max_distance/1000", "km", (f"/{model.M_PER_MI / 1000!r}", "mi"),
+             ("=requirements_range/1000", "target_range_km"),
+             ("margin_max_distance", "=range_max_distance-req_target_range_km"),
+             ("status_max_distance", '=IF(req_margin_max_distance>=0,"PASS","FAIL")'),
+             "the required range"),
+            ("Driving range", range_target, "range_distance_bound", "Range bound, infinite battery (eq. 14)",
+             "=IF(ISNUMBER(distance_bound),distance_bound/1000,distance_bound)", "km",
+             (f"/{model.M_PER_MI / 1000!r}", "mi"),
+             ("=requirements_range/1000", None),
+             ("margin_distance_bound", '=IF(ISNUMBER(range_distance_bound),range_distance_bound'
+                                       '-requirements_range/1000,"n/a")'),
+             ("status_distance_bound", '=IF(range_feasible,"PASS","FAIL")'),
+             "the required range"),
+            ("Driving range", range_target, "range_required_battery_mass",
+             "Minimum battery mass at the specific energy (eq. 15)", "=required_battery_mass", "kg",
+             (f"/{model.KG_PER_LB!r}", "lb"),
+             ("=battery_mass", "cand_battery_mass"),
+             ("margin_battery_mass", '=IF(range_feasible,battery_mass-range_required_battery_mass,"n/a")'),
+             ("status_battery_mass", '=IF(max_distance>=requirements_range,"PASS","FAIL")'),
+             "battery.mass"),
+            ("Driving range", range_target, "range_required_specific_energy",
+             "Minimum specific energy at the battery mass (eq. 16)", "=required_specific_energy/1000000",
+             "MJ/kg", (f"*{1e6 / 3600!r}", "Wh/kg"),
+             ("=battery_specific_energy/1000000", "cand_specific_energy"),
+             ("margin_specific_energy", "=req_cand_specific_energy-range_required_specific_energy"),
+             ("status_specific_energy", '=IF(req_margin_specific_energy>=0,"PASS","FAIL")'),
+             "battery.specific_energy"),
+        ]
+        self.req_rows = {}
+        for (req, target, name, label, formula, unit, us, cand, margin, status, cand_note) in rows:
+            ws.write_string(row, 0, req, b.f_text)
+            b.formula(ws, row, 1, target[0], target[1], b.f_formula)
+            ws.write_string(row, 2, target[2], b.f_text)
+            ws.write_string(row, 3, f"{label}  [{name}]", b.f_text)
+            value = r[name]
+            fmt = b.f_output if isinstance(value, float) else b.f_formula_gen
+            b.formula(ws, row, 4, formula, value, fmt)
+            b.define(name, SHEET_REQ, row, 4)
+            ws.write_string(row, 5, unit, b.f_text)
+            if us is not None:
+                conv, us_unit = us
+                if isinstance(value, float):
+                    us_val = value / _conv_value(conv)
+                else:
+                    us_val = "n/a"
+                if name in ("range_distance_bound", "range_required_battery_mass"):   # may hold words
+                    us_formula = f'=IF(ISNUMBER({name}),{name}{conv},"n/a")'
+                else:
+                    us_formula = f"={name}{conv}"
+                b.formula(ws, row, 6, us_formula, us_val,
+                          b.f_output if isinstance(us_val, float) else b.f_formula_gen)
+                ws.write_string(row, 7, us_unit, b.f_text)
+            if cand is not None:
+                cformula, cname = cand
+                cvalue = r[cname] if cname else self.si["requirements_range"] / 1000
+                b.formula(ws, row, 8, cformula, cvalue, b.f_formula)
+                if cname:
+                    b.define(f"req_{cname}", SHEET_REQ, row, 8)
+            if margin is not None:
+                mname, mformula = margin
+                b.formula(ws, row, 9, mformula, r[mname], b.f_formula if isinstance(r[mname], float)
+                          else b.f_formula_gen)
+                b.define(f"req_{mname}", SHEET_REQ, row, 9)
+            if status is not None:
+                sname, sformula = status
+                b.formula(ws, row, 10, sformula, r[sname], b.f_check)
+                b.define(f"req_{sname}", SHEET_REQ, row, 10)
+                ws.conditional_format(row, 10, row, 10, {"type": "cell", "criteria": "==", "value": '"PASS"',
+                                                         "format": b.f_ok})
+                ws.conditional_format(row, 10, row, 10, {"type": "cell", "criteria": "==", "value": '"FAIL"',
+                                                         "format": b.f_bad})
+            ws.write_string(row, 11, cand_note, b.f_name)
+            self.req_rows[name] = row
+            row += 1
+        row += 1
+        ws.write_string(row, 0, "The maximum cruise speed sets the rated (continuous) motor and battery power; "
+                        "the 0-60 mph time sets the peak power (Dynamic sheet).", b.f_name)
+        self.req_end_row = row + 1
+
+    # ------------------------------------------------------------------ sweeps
+    def write_sweeps(self):
+        b, ws = self.b, self.ws_sweeps
+        ws.set_column("A:A", 12)
+        ws.set_column("B:L", 14)
+        row = 3
+        row = self._fig2(row)
+        row = self._fig3(row + 2)
+        self._fig4(row + 2)
+
+    def _sweep_header(self, row, title, note, headers):
+        b, ws = self.b, self.ws_sweeps
+        ws.write_string(row, 0, title, b.f_subtitle)
+        ws.write_string(row + 1, 0, note, b.f_name)
+        for col, h in enumerate(headers):
+            ws.write_string(row + 2, col, h, b.f_header)
+        return row + 3
+
+    def _fig2(self, row):
+        b, ws = self.b, self.ws_sweeps
+        ranges = self.inputs.fig2_ranges
+        sw = model.fig2_sweep(self.si, [it.si for it in ranges])
+        headers = ["Grid position [-]", "Battery mass W_b [kg]", "Battery mass [lb]"]
+        headers += [f"Curve {k}: specific energy needed [MJ/kg]" for k in range(1, len(ranges) + 1)]
+        row = self._sweep_header(
+            row, "Figure 2: minimum battery mass vs specific energy, for several driving ranges (eq. 16)",
+            "At requirements.range_speed and requirements.average_grade. Each curve is the specific energy needed "
+            "(eq. 16) at each battery mass: the same curve as the minimum battery mass at each specific energy "
+            "(eq. 15), without the eq. 14 asymptote.", headers)
+        # series names: live text from the ranges
+        names_row = row
+        ws.write_string(names_row, 2, "Curve name:", b.f_name)
+        for k, it in enumerate(ranges):
+            label = f"d = {it.si / 1000:.0f} km"
+            b.formula(ws, names_row, 3 + k, f'="d = "&TEXT({it.name}/1000,"0")&" km"', label, b.f_formula_gen)
+        row += 1
+        first = row
+        for i, s in enumerate(sw["position"]):
+            ws.write_number(row, 0, float(s), b.f_layout)
+            pos = xl_rowcol_to_cell(row, 0, col_abs=True)
+            mass_cell = xl_rowcol_to_cell(row, 1, col_abs=True)
+            b.formula(ws, row, 1, f"=studies_fig2_battery_mass_min+(studies_fig2_battery_mass_max"
+                      f"-studies_fig2_battery_mass_min)*{pos}", sw["battery_mass"][i], b.f_formula)
+            b.formula(ws, row, 2, f"={mass_cell}/{model.KG_PER_LB!r}", sw["battery_mass"][i] / model.KG_PER_LB,
+                      b.f_formula)
+            for k, it in enumerate(ranges):
+                b.formula(ws, row, 3 + k,
+                          f"=(range_drag_force/{mass_cell}+resistance_per_mass*(1+vehicle_mass/{mass_cell}))"
+                          f"*{it.name}/drivetrain_efficiency/1000000", sw["specific_energy"][k][i], b.f_formula)
+            row += 1
+        last = row - 1
+        chart = b.wb.add_chart({"type": "scatter", "subtype": "straight"})
+        for k in range(len(ranges)):
+            col = 3 + k
+            chart.add_series({
+                "name": [SHEET_SWEEPS, names_row, col],
+                "categories": [SHEET_SWEEPS, first, col, last, col],
+                "values": [SHEET_SWEEPS, first, 1, last, 1],
+            })
+        chart.set_title({"name": "Fig. 2: Minimum battery mass vs specific energy"})
+        chart.set_x_axis({"name": "Battery specific energy D_se [MJ/kg]", "min": 0})
+        chart.set_y_axis({"name": "Minimum battery mass W_b [kg]"})
+        chart.set_size({"width": 620, "height": 380})
+        ws.insert_chart(first - 3, 4 + len(ranges), chart)
+        return max(row, first + 18)
+
+    def _fig3(self, row):
+        b, ws = self.b, self.ws_sweeps
+        sw = model.fig3_sweep(self.si)
+        row = self._sweep_header(
+            row, "Figure 3: motor power vs maximum cruise speed (eq. 4)",
+            "Vehicle with the candidate battery (W = W0 + W_b), on environment.grade.",
+            ["Grid position [-]", "Speed V [m/s]", "Speed [km/h]", "Speed [mph]", "Motor power [kW]",
+             "Motor power [hp]", "Battery power [kW]"])
+        first = row
+        for i, s in enumerate(sw["position"]):
+            ws.write_number(row, 0, float(s), b.f_layout)
+            pos = xl_rowcol_to_cell(row, 0, col_abs=True)
+            v = xl_rowcol_to_cell(row, 1, col_abs=True)
+            p = xl_rowcol_to_cell(row, 4, col_abs=True)
+            b.formula(ws, row, 1, f"=studies_fig3_speed_min+(studies_fig3_speed_max-studies_fig3_speed_min)*{pos}",
+                      sw["speed"][i], b.f_formula)
+            b.formula(ws, row, 2, f"={v}*3.6", sw["speed"][i] * 3.6, b.f_formula)
+            b.formula(ws, row, 3, f"={v}/{model.MPS_PER_MPH!r}", sw["speed"][i] / model.MPS_PER_MPH, b.f_formula)
+            b.formula(ws, row, 4, f"=(0.5*environment_air_density*{v}^2*vehicle_drag_coefficient*"
+                      f"vehicle_frontal_area+rolling_resistance+cruise_grade_force)*{v}/1000",
+                      sw["motor_power"][i], b.f_formula)
+            b.formula(ws, row, 5, f"={p}/{model.W_PER_HP / 1000!r}", sw["motor_power"][i] * 1000 / model.W_PER_HP,
+                      b.f_formula)
+            b.formula(ws, row, 6, f"={p}/drivetrain_efficiency", sw["battery_power"][i], b.f_formula)
+            row += 1
+        last = row - 1
+        chart = b.wb.add_chart({"type": "scatter", "subtype": "straight_with_markers"})
+        chart.add_series({"name": "Motor power", "categories": [SHEET_SWEEPS, first, 2, last, 2],
+                          "values": [SHEET_SWEEPS, first, 4, last, 4]})
+        chart.add_series({"name": "Battery power", "categories": [SHEET_SWEEPS, first, 2, last, 2],
+                          "values": [SHEET_SWEEPS, first, 6, last, 6]})
+        chart.set_title({"name": "Fig. 3: Power vs maximum cruise speed"})
+        chart.set_x_axis({"name": "Maximum cruise speed [km/h]"})
+        chart.set_y_axis({"name": "Power [kW]"})
+        chart.set_size({"width": 620, "height": 380})
+        ws.insert_chart(first - 3, 8, chart)
+        return max(row, first + 18)
+
+    def _fig4(self, row):
+        b, ws = self.b, self.ws_sweeps
+        sw = model.fig4_sweep(self.si)
+        row = self._sweep_header(
+            row, "Figure 4: motor and battery power vs battery mass, at the maximum cruise speed (eq. 4)",
+            "The paper: 500 to 1500 lb of battery changes the power by about 5 %.",
+            ["Grid position [-]", "Battery mass W_b [kg]", "Battery mass [lb]", "Vehicle mass W [kg]",
+             "Motor power [kW]", "Battery power [kW]", "Change vs first row [%]"])
+        first = row
+        for i, s in enumerate(sw["position"]):
+            ws.write_number(row, 0, float(s), b.f_layout)
+            pos = xl_rowcol_to_cell(row, 0, col_abs=True)
+            mb = xl_rowcol_to_cell(row, 1, col_abs=True)
+            mt = xl_rowcol_to_cell(row, 3, col_abs=True)
+            p = xl_rowcol_to_cell(row, 4, col_abs=True)
+            p0 = xl_rowcol_to_cell(first, 4, row_abs=True, col_abs=True)
+            b.formula(ws, row, 1, f"=studies_fig4_battery_mass_min+(studies_fig4_battery_mass_max"
+                      f"-studies_fig4_battery_mass_min)*{pos}", sw["battery_mass"][i], b.f_formula)
+            b.formula(ws, row, 2, f"={mb}/{model.KG_PER_LB!r}", sw["battery_mass"][i] / model.KG_PER_LB,
+                      b.f_formula)
+            b.formula(ws, row, 3, f"=vehicle_mass+{mb}", sw["total_mass"][i], b.f_formula)
+            b.formula(ws, row, 4, f"=(cruise_drag_force+vehicle_rolling_resistance_coefficient*{mt}"
+                      f"*environment_gravity+{mt}*environment_gravity*SIN(environment_grade))"
+                      f"*requirements_cruise_speed/1000", sw["motor_power"][i], b.f_formula)
+            b.formula(ws, row, 5, f"={p}/drivetrain_efficiency", sw["battery_power"][i], b.f_formula)
+            b.formula(ws, row, 6, f"=({p}/{p0}-1)*100", (sw["motor_power"][i] / sw["motor_power"][0] - 1) * 100,
+                      b.f_formula)
+            row += 1
+        last = row - 1
+        chart = b.wb.add_chart({"type": "scatter", "subtype": "straight_with_markers"})
+        chart.add_series({"name": "Motor power", "categories": [SHEET_SWEEPS, first, 1, last, 1],
+                          "values": [SHEET_SWEEPS, first, 4, last, 4]})
+        chart.add_series({"name": "Battery power", "categories": [SHEET_SWEEPS, first, 1, last, 1],
+                          "values": [SHEET_SWEEPS, first, 5, last, 5]})
+        chart.set_title({"name": "Fig. 4: Power at the maximum cruise speed vs battery mass"})
+        chart.set_x_axis({"name": "Battery mass W_b [kg]"})
+        chart.set_y_axis({"name": "Power [kW]", "min": 0})
+        chart.set_size({"width": 620, "height": 380})
+        ws.insert_chart(first - 3, 8, chart)
+        return row
+
+    # ------------------------------------------------------------------ checks
+    def write_checks(self):
+        b, ws, r = self.b, self.ws_checks, self.r
+        ws.set_column("A:A", 70)
+        ws.set_column("B:B", 10)
+        ws.set_column("C:C", 80)
+        row = 3
+        for col, h in enumerate(["Check", "OK?", "What it tests"]):
+            ws.write_string(row, col, h, b.f_header)
+        row += 1
+        first = row
+        checks = []
+        for item in self.inputs.all_items():
+            checks.append((f"Input {item.field.key} is valid", _validity_formula(item.name, item.field),
+                           _validity_value(item), f"{item.field.key} {describe_bounds(item.field)}"
+                           if item.field.dimension != "choice" else
+                           f"{item.field.key} is one of {', '.join(item.field.choices)}"))
+        d, eta, dse = self.si["requirements_range"], self.si["drivetrain_efficiency"], self.si["battery_specific_energy"]
+        mb_req = r["required_battery_mass"]
+        if r["range_feasible"]:
+            closure15 = abs(eta * mb_req * dse / (r["range_drag_force"] + r["resistance_per_mass"]
+                                                 * (self.si["vehicle_mass"] + mb_req)) - d) <= 1e-9 * d
+        else:
+            closure15 = True
+        closure16 = abs(eta * self.si["battery_mass"] * r["required_specific_energy"] / r["range_road_load"] - d) \
+            <= 1e-9 * d
+        agree = (r["trip_energy"] <= r["available_energy"]) == (r["max_distance"] >= d)
+        checks += [
+            ("Eq. 15 closes: the minimum battery mass drives exactly the range (eq. 11)",
+             "=IF(range_feasible,ABS(drivetrain_efficiency*required_battery_mass*battery_specific_energy"
+             "/(range_drag_force+resistance_per_mass*(vehicle_mass+required_battery_mass))-requirements_range)"
+             "<=1E-9*requirements_range,TRUE)", bool(closure15),
+             "Recomputes eq. 11 with W_b from eq. 15 (relative tolerance 1e-9)"),
+            ("Eq. 16 closes: the minimum specific energy drives exactly the range (eq. 11)",
+             "=ABS(drivetrain_efficiency*battery_mass*required_specific_energy/range_road_load-requirements_range)"
+             "<=1E-9*requirements_range", bool(closure16),
+             "Recomputes eq. 11 with D_se from eq. 16 (relative tolerance 1e-9)"),
+            ("Energy (eqs. 7, 8) and distance (eq. 11) verdicts agree",
+             "=(trip_energy<=available_energy)=(max_distance>=requirements_range)", bool(agree),
+             "E <= E_T exactly when d_max >= d"),
+        ]
+        for label, formula, value, what in checks:
+            ws.write_string(row, 0, label, b.f_text)
+            b.formula(ws, row, 1, formula, value, b.f_check)
+            ws.write_string(row, 2, what, b.f_name)
+            row += 1
+        last = row - 1
+        ws.conditional_format(first, 1, last, 1, {"type": "cell", "criteria": "==", "value": "TRUE",
+                                                  "format": b.f_ok})
+        ws.conditional_format(first, 1, last, 1, {"type": "cell", "criteria": "==", "value": "FALSE",
+                                                  "format": b.f_bad})
+        self.checks_value = all(c[2] for c in checks)
+        ws.write_string(2, 0, "Master check: every check below is TRUE", b.f_subtitle)
+        b.formula(ws, 2, 1, f"=AND({xl_rowcol_to_cell(first, 1)}:{xl_rowcol_to_cell(last, 1)})",
+                  self.checks_value, b.f_check)
+        b.define("checks_master", SHEET_CHECKS, 2, 1)
+        ws.conditional_format(2, 1, 2, 1, {"type": "cell", "criteria": "==", "value": "TRUE", "format": b.f_ok})
+        ws.conditional_format(2, 1, 2, 1, {"type": "cell", "criteria": "==", "value": "FALSE", "format": b.f_bad})
+
+    # --------------------------------------------------------------------- key
+    def write_key(self):
+        b, ws = self.b, self.ws_key
+        ws.set_column("A:A", 26)
+        ws.set_column("B:B", 100)
+        ws.write_string(3, 0, "Vehicle", b.f_subtitle)
+        ws.write_string(3, 1, self.inputs.name, b.f_text)
+        row = 4
+        if self.inputs.notes:
+            ws.write_string(row, 0, "Notes", b.f_subtitle)
+            ws.write_string(row, 1, self.inputs.notes, b.f_wrap)
+            row += 1
+        ws.write_string(row, 0, "Built from", b.f_subtitle)
+        ws.write_string(row, 1, f"{self.inputs.source or '-'} by evbook {__version__}", b.f_text)
+        row += 1
+        ws.write_string(row, 0, "Method", b.f_subtitle)
+        ws.write_string(row, 1, "First-principle models of 'Requirement Development for Electrical Vehicles Using "
+                        "Simulation Tools': steady state (eqs. 1-16) as live formulas; dynamic 0-60 mph "
+                        "(eqs. 17-23) computed in Python at build time.", b.f_wrap)
+        row += 2
+        ws.write_string(row, 0, "Sheets", b.f_subtitle)
+        row += 1
+        sheets = [
+            (SHEET_INPUTS, "Every input: value and unit as given (edit here), SI value (named cell), YAML key, source"),
+            (SHEET_CALC, "Steady-state calculations, one block per equation, as live formulas over the input names"),
+            (SHEET_REQ, "Vehicle requirements -> component requirements, the candidate's value, margin, PASS/FAIL; "
+                        "the output names"),
+            (SHEET_SWEEPS, "The sweeps of the paper's Figures 2, 3 and 4 as live formula tables with charts"),
+            (SHEET_CHECKS, "Input validity and equation closure checks; the master check"),
+        ]
+        sheets += list(getattr(self, "extra_sheets", []))
+        for name, what in sheets:
+            ws.write_url(row, 0, f"internal:'{name}'!A1", string=name)
+            ws.write_string(row, 1, what, b.f_text)
+            row += 1
+        row += 1
+        ws.write_string(row, 0, "Colour key", b.f_subtitle)
+        row += 1
+        ws.write_string(row, 0, "input", b.f_input)
+        ws.write_string(row, 1, "An input: blue on yellow. Edit these (Inputs column C) and everything live updates.",
+                        b.f_text)
+        row += 1
+        ws.write_string(row, 0, "formula", b.f_formula)
+        ws.write_string(row, 1, "A live formula (black on white): do not overwrite; it recalculates from the inputs.",
+                        b.f_text)
+        row += 1
+        ws.write_string(row, 0, "Python-computed", b.f_python)
+        ws.write_string(row, 1, "Computed by evbook in Python at build time (dynamic model): does NOT follow edits; "
+                        "rebuild to refresh.", b.f_text)
+        row += 1
+        ws.write_string(row, 0, "TRUE / PASS", b.f_ok)
+        ws.write_string(row, 1, "A check that holds, or a requirement met.", b.f_text)
+        row += 1
+        ws.write_string(row, 0, "FALSE / FAIL", b.f_bad)
+        ws.write_string(row, 1, "A check that fails, or a requirement not met.", b.f_text)
+        row += 2
+        ws.write_string(row, 0, "How to edit", b.f_subtitle)
+        row += 1
+        for line in (
+            "1. Change a yellow cell on Inputs (column C), in the unit shown in column D. Data validation rejects "
+            "values outside the allowed range.",
+            "2. Every formula updates: SteadyState, Requirements, Sweeps, Checks. Check the master check above.",
+            "3. Python-computed results (if any) keep the values of the build; rebuild from the YAML file to refresh.",
+            "4. Units are in column D as text: changing a unit needs a rebuild from the YAML file.",
+            "Units: SI inside (kg, m, s, N, W, J, rad); results shown in kW, kWh, km, MJ/kg with US units beside.",
+        ):
+            ws.write_string(row, 0, "", b.f_text)
+            ws.write_string(row, 1, line, b.f_wrap)
+            row += 1
+
+    def write_banners(self):
+        titles = {
+            self.ws_key: f"evbook requirements workbook: {self.inputs.name}",
+            self.ws_inputs: "Inputs",
+            self.ws_calc: "Steady-state model (paper Section II, eqs. 1-16), live formulas",
+            self.ws_req: "Requirements: vehicle level -> component level",
+            self.ws_sweeps: "Sweeps behind the paper's Figures 2, 3 and 4 (live formulas)",
+            self.ws_checks: "Checks",
+        }
+        titles.update(getattr(self, "extra_titles", {}))
+        for ws, title in titles.items():
+            self.b.master_banner(ws, title, self.checks_value)
+
+
+def _conv_value(conv: str) -> float:
+    """The factor of a '/x' or '*x' conversion suffix, as a divisor."""
+    op, num = conv[0], float(conv[1:])
+    return num if op == "/" else 1.0 / num
+
+
+def render(inputs: Inputs, results: dict | None = None) -> tuple[bytes, Book]:
+    """Lay out the whole workbook in memory and return its bytes."""
+    if results is None:
+        results = model.steady_state(inputs.si)
+    buf = io.BytesIO()
+    wb = xlsxwriter.Workbook(buf, {"in_memory": True, "strings_to_formulas": False,
+                                   "strings_to_numbers": False, "strings_to_urls": False})
+    book = Book(wb)
+    w = Writer(book, inputs, results)
+    w.write_inputs()
+    w.write_steady_state()
+    w.write_requirements()
+    w.write_sweeps()
+    w.write_checks()
+    w.write_key()
+    w.write_banners()
+    wb.close()
+    return buf.getvalue(), book
+
+
+def write_atomic(data: bytes, path: Path):
+    """Write bytes to ``path`` through a temporary file in the same folder, then rename.
+
+    A crash or kill mid-write leaves any previous file intact.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        try:
+            mode = path.stat().st_mode & 0o777
+        except FileNotFoundError:
+            umask = os.umask(0)
+            os.umask(umask)
+            mode = 0o666 & ~umask
+        os.chmod(tmp, mode)
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except FileNotFoundError:
+            pass
+        raise
