@@ -42,7 +42,8 @@ class InputError(EvbookError):
             loc += ": "
         elif self.line:
             loc = f"line {self.line}: "
-        return f"{loc}{self.where}: {self.message}" if self.where else f"{loc}{self.message}"
+        text = f"{loc}{self.where}: {self.message}" if self.where else f"{loc}{self.message}"
+        return text.replace("\r", "\\r").replace("\n", "\\n")   # always one line
 
 
 class SimulationError(EvbookError):

@@ -299,20 +299,20 @@ def _load_motor(block, lines, err):
     for i, row in enumerate(curve):
         rpath = cpath + (f"[{i}]",)
         if not isinstance(row, list) or len(row) != 3:
-            raise err(rpath, f"row {i + 1} must be [speed, max torque, efficiency], got {row!r}")
+            raise err(rpath, f"must be [speed, max torque, efficiency], got {row!r}")
         nums = [_plain_number(v) for v in row]
         for what, v, raw in zip(("speed", "torque", "efficiency"), nums, row):
             if v is None:
-                raise err(rpath, f"row {i + 1}: {what} must be a plain number in the table's unit, got {raw!r}")
+                raise err(rpath, f"{what} must be a plain number in the table's unit, got {raw!r}")
         speed, torque, eff = (float(v) for v in nums)
         if speed < 0:
-            raise err(rpath, f"row {i + 1}: speed must be >= 0")
+            raise err(rpath, "speed must be >= 0")
         if rows and speed <= rows[-1][0]:
-            raise err(rpath, f"row {i + 1}: speeds must increase down the table")
+            raise err(rpath, "speeds must increase down the table")
         if torque < 0:
-            raise err(rpath, f"row {i + 1}: torque must be >= 0")
+            raise err(rpath, "torque must be >= 0")
         if not 0 < eff <= 1:
-            raise err(rpath, f"row {i + 1}: efficiency must be in (0, 1]")
+            raise err(rpath, "efficiency must be in (0, 1]")
         rows.append((speed, torque, eff))
     if rows[0][0] != 0:
         raise err(cpath + ("[0]",), "the first row must be at speed 0 (the run starts from rest)")
@@ -374,6 +374,7 @@ def _compose(text: str, source: str):
                     raise InputError(".".join(path + (key,)), "duplicate key",
                                      line=knode.start_mark.line + 1, source=source)
                 out[key] = walk(vnode, path + (key,))
+                lines[path + (key,)] = knode.start_mark.line + 1   # the key's own line
             return out
         if isinstance(node, yaml.SequenceNode):
             return [walk(v, path + (f"[{i}]",)) for i, v in enumerate(node.value)]
@@ -414,8 +415,7 @@ def from_data(data, lines=None, source=None) -> Inputs:
     lines = lines or {}
 
     def err(path, msg):
-        return InputError(".".join(p for p in path) if path else "", msg,
-                          line=lines.get(tuple(path)), source=source)
+        return InputError(key_text(path), msg, line=lines.get(tuple(path)), source=source)
 
     if not isinstance(data, dict):
         raise err((), "the input file must be a mapping of sections (name, vehicle, battery, ...)")
@@ -483,7 +483,9 @@ def _load_studies(block, inputs: Inputs, lines, err):
         lo_hi = [f for f in STUDY_FIELDS if f.path[1] == study and f.path[2].endswith(("_min", "_max"))]
         lo, hi = (inputs.items[f.name] for f in lo_hi)
         if not lo.si < hi.si:
-            raise err(hi.field.path, f"must be greater than {lo.field.key} ({lo.as_text})")
+            shown = lambda it: it.as_text + ("" if it.field.path[2] in given else " by default")  # noqa: E731
+            where = hi.field.path if hi.field.path[2] in given else lo.field.path
+            raise err(where, f"{lo.field.key} ({shown(lo)}) must be less than {hi.field.key} ({shown(hi)})")
         if study == "fig2":
             ranges = merged["ranges"]
             path = ("studies", "fig2", "ranges")
@@ -560,6 +562,15 @@ def describe_bounds(f: Field) -> str:
     if hi is not None:
         parts.append(f"{'<' if f.upper_open else '<='} {_fmt_number(float(hi))}")
     return "must be " + " and ".join(parts)
+
+
+def key_text(path) -> str:
+    """``('motor', 'curve', '[2]')`` -> ``'motor.curve[2]'``."""
+    out = ""
+    for part in path:
+        part = str(part)
+        out += part if (part.startswith("[") or not out) else "." + part
+    return out
 
 
 def _suggest(key, known) -> str:

@@ -138,6 +138,8 @@ def parse_quantity(text, dimension: str) -> ParsedQuantity:
         raise UnitProblem(
             f"{text!r} has no unit; write it as '<number> <unit>' (e.g. '{text} {DIMENSIONS[dimension][1]}')")
     value, unit = split_number_unit(text)
+    if unit.startswith(",") or unit.startswith("_"):
+        raise UnitProblem(f"'{text}': write the number without thousands separators (e.g. '4000 lb')")
     if not math.isfinite(value):
         raise UnitProblem(f"'{text}' is not a finite number")
     if not unit:
