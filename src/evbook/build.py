@@ -7,7 +7,7 @@ from pathlib import Path
 
 from . import inputs as inputs_mod
 from . import model
-from .errors import EvbookError
+from .errors import EvbookError, InputError
 
 
 @dataclass
@@ -52,6 +52,11 @@ def build_workbook(input_file, output=None) -> BuildReport:
     if out.suffix.lower() != ".xlsx":
         raise EvbookError(f"output {out}: the workbook must end in .xlsx")
     results = model.steady_state(inp.si)
+    if not results["range_road_load"] > 0:
+        raise InputError("requirements.average_grade",
+                         f"the trip descends so steeply that its road load is {results['range_road_load']:.0f} N "
+                         "at the range speed; the range model (eqs. 6-16) needs a positive road load",
+                         line=inp.items["requirements_average_grade"].line, source=inp.source)
     data, book = render(inp, results)
     try:
         write_atomic(data, out)

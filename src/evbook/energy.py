@@ -91,13 +91,16 @@ def required_battery_mass(distance, drag, rolling_resistance_coefficient, averag
     Returns
     -------
     W_b = d (D_A + g (sin theta* + f_r) W0) / (eta D_se - d g (sin theta* + f_r)) [kg];
-    ``nan`` where the distance is at or beyond the eq. 14 bound.
+    ``nan`` where the distance is at or beyond the eq. 14 bound; 0 where the
+    right-hand side of eq. 13 is negative (a descending trip), since then any
+    battery satisfies the inequality.
     """
     k = gravity * (np.sin(average_grade) + rolling_resistance_coefficient)
     denominator = efficiency * specific_energy - distance * k
     numerator = distance * (drag + k * vehicle_mass)
     with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(denominator > 0, numerator / np.where(denominator > 0, denominator, 1.0), np.nan)[()]
+        mass = np.maximum(numerator / np.where(denominator > 0, denominator, 1.0), 0.0)
+        return np.where(denominator > 0, mass, np.nan)[()]
 
 
 def required_specific_energy(distance, drag, rolling_resistance_coefficient, average_grade, vehicle_mass,

@@ -349,9 +349,10 @@ class Writer:
                  '"none: the trip descends faster than rolling resistance")', "m", ""),
                 ("required_battery_mass", "Minimum battery mass for the range", "W_b,min",
                  "eq. 15: W_b >= d (D_A + g(sin theta*+f_r) W0) / (eta D_se - d g(sin theta*+f_r))",
-                 '=IF(range_feasible,requirements_range*(range_drag_force+resistance_per_mass*vehicle_mass)'
-                 '/(drivetrain_efficiency*battery_specific_energy-requirements_range*resistance_per_mass),'
-                 '"infeasible: range exceeds the "&TEXT(distance_bound/1000,"0")&" km bound")', "kg", ""),
+                 '=IF(range_feasible,MAX(0,requirements_range*(range_drag_force+resistance_per_mass*vehicle_mass)'
+                 '/(drivetrain_efficiency*battery_specific_energy-requirements_range*resistance_per_mass)),'
+                 '"infeasible: range exceeds the "&TEXT(distance_bound/1000,"0")&" km bound")', "kg",
+                 "0 when the trip descends enough that any battery reaches the range"),
                 ("required_specific_energy", "Minimum specific energy at the candidate battery mass", "D_se,min",
                  "eq. 16: D_se >= [D_A/W_b + g(f_r+sin theta*)(1+W0/W_b)] d / eta",
                  "=(range_drag_force/battery_mass+resistance_per_mass*(1+vehicle_mass/battery_mass))"
@@ -649,7 +650,7 @@ class Writer:
                            f"{item.field.key} is one of {', '.join(item.field.choices)}"))
         d, eta, dse = self.si["requirements_range"], self.si["drivetrain_efficiency"], self.si["battery_specific_energy"]
         mb_req = r["required_battery_mass"]
-        if r["range_feasible"]:
+        if r["range_feasible"] and mb_req > 0:
             closure15 = abs(eta * mb_req * dse / (r["range_drag_force"] + r["resistance_per_mass"]
                                                  * (self.si["vehicle_mass"] + mb_req)) - d) <= 1e-9 * d
         else:
@@ -659,7 +660,7 @@ class Writer:
         agree = (r["trip_energy"] <= r["available_energy"]) == (r["max_distance"] >= d)
         checks += [
             ("Eq. 15 closes: the minimum battery mass drives exactly the range (eq. 11)",
-             "=IF(range_feasible,ABS(drivetrain_efficiency*required_battery_mass*battery_specific_energy"
+             "=IF(AND(range_feasible,N(required_battery_mass)>0),ABS(drivetrain_efficiency*required_battery_mass*battery_specific_energy"
              "/(range_drag_force+resistance_per_mass*(vehicle_mass+required_battery_mass))-requirements_range)"
              "<=1E-9*requirements_range,TRUE)", bool(closure15),
              "Recomputes eq. 11 with W_b from eq. 15 (relative tolerance 1e-9)"),
@@ -667,6 +668,8 @@ class Writer:
              "=ABS(drivetrain_efficiency*battery_mass*required_specific_energy/range_road_load-requirements_range)"
              "<=1E-9*requirements_range", bool(closure16),
              "Recomputes eq. 11 with D_se from eq. 16 (relative tolerance 1e-9)"),
+            ("Road load over the trip is positive (the range model applies)", "=range_road_load>0",
+             bool(r["range_road_load"] > 0), "D_A + R_x + W_x* > 0 at the range speed and average slope"),
             ("Energy (eqs. 7, 8) and distance (eq. 11) verdicts agree",
              "=(trip_energy<=available_energy)=(max_distance>=requirements_range)", bool(agree),
              "E <= E_T exactly when d_max >= d"),

@@ -1,0 +1,30 @@
+"""Shared fixtures: built workbooks of the test vehicles."""
+
+from __future__ import annotations
+
+import pytest
+
+from vehicles import VEHICLES, variant, write_yaml
+
+
+@pytest.fixture
+def tmp_yaml(tmp_path):
+    """Write variant data to a YAML file in tmp_path and return its path."""
+    def make(data: dict, name: str = "vehicle.yaml") -> Path:
+        return write_yaml(tmp_path / name, data)
+    return make
+
+
+@pytest.fixture(scope="session")
+def built_books(tmp_path_factory):
+    """Every vehicle of VEHICLES built once: {key: (yaml path, xlsx path)}."""
+    from evbook.build import build_workbook
+
+    root = tmp_path_factory.mktemp("books")
+    out = {}
+    for key, changes in VEHICLES.items():
+        y = write_yaml(root / f"{key}.yaml", variant(**changes))
+        x = root / f"{key}.xlsx"
+        build_workbook(y, x)
+        out[key] = (y, x)
+    return out

@@ -1,0 +1,62 @@
+"""Test vehicles: the template and variants of it (imported by the tests)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+TEMPLATE = ROOT / "templates" / "f150.yaml"
+
+
+def template_data() -> dict:
+    return yaml.safe_load(TEMPLATE.read_text())
+
+
+def write_yaml(path: Path, data: dict) -> Path:
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
+    return path
+
+
+def variant(**changes) -> dict:
+    """The template with ``section__key=value`` changes (``None`` deletes)."""
+    data = template_data()
+    for dotted, value in changes.items():
+        keys = dotted.split("__")
+        node = data
+        for k in keys[:-1]:
+            node = node.setdefault(k, {})
+        if value is None:
+            node.pop(keys[-1], None)
+        else:
+            node[keys[-1]] = value
+    return data
+
+
+#: Other vehicles for the engine cross-checks: different units, grades,
+#: a front-driven car, an infeasible range, a downhill trip.
+VEHICLES = {
+    "f150": {},
+    "compact_si_units": dict(
+        name="Compact hatchback (SI units)", vehicle__mass="1150 kg", vehicle__frontal_area="2.2 m^2",
+        vehicle__drag_coefficient=0.31, vehicle__rolling_resistance_coefficient=0.009,
+        vehicle__wheelbase="2.6 m", vehicle__cg_height="0.55 m", vehicle__drag_height="0.6 m",
+        vehicle__driven_axle="front", vehicle__front_weight_fraction=0.6, vehicle__wheel_radius="0.31 m",
+        environment__air_density="1.2 kg/m^3", battery__mass="300 kg", battery__specific_energy="160 W*h/kg",
+        battery__max_power="90 kW", battery__voltage="360 V", drivetrain__efficiency=0.85,
+        drivetrain__gear_ratio=8.5, requirements__range="250 km", requirements__range_speed="90 km/h",
+        requirements__cruise_speed="130 km/h", requirements__average_grade="0.5 %",
+        environment__grade="2 %"),
+    "van_uphill": dict(
+        name="Delivery van, hilly route", vehicle__mass="2400 kg", vehicle__frontal_area="4.5 m^2",
+        battery__mass="600 kg", battery__specific_energy="0.6 MJ/kg", requirements__average_grade="1.5 deg",
+        environment__grade="3 deg", requirements__range="150 km", requirements__range_speed="60 km/h",
+        requirements__cruise_speed="110 km/h"),
+    "infeasible_range": dict(name="=HYPERLINK(\"x\") F-150 with an impossible range",
+                             requirements__range="3000 mi"),
+    "downhill_trip": dict(name="Downhill trip", requirements__average_grade="-1 deg",
+                          requirements__range="400 mi"),
+}
+
+
