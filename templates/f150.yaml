@@ -66,3 +66,7 @@ studies:                        # sweeps behind the paper's figures
     battery_mass_min: 500 lb
     battery_mass_max: 1500 lb
     points: 11
+  fig9:                         # 0-60 mph time vs battery mass (dynamic model, Python)
+    battery_mass_min: 250 lb
+    battery_mass_max: 2500 lb
+    points: 51

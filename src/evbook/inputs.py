@@ -143,11 +143,21 @@ STUDY_FIELDS: tuple[Field, ...] = (
           "Study layout", "Rows of the Fig. 4 table (rebuild to change)", lower=2, lower_open=False, upper=500),
 )
 
+STUDY_FIELDS += (
+    Field(("studies", "fig9", "battery_mass_min"), "Fig. 9 sweep: smallest battery mass", "W_b,min", "mass",
+          f"{P} Fig. 9", "Lower end of the battery-mass axis of Fig. 9 (dynamic, Python)", **POS),
+    Field(("studies", "fig9", "battery_mass_max"), "Fig. 9 sweep: largest battery mass", "W_b,max", "mass",
+          f"{P} Fig. 9", "Upper end of the battery-mass axis of Fig. 9 (dynamic, Python)", **POS),
+    Field(("studies", "fig9", "points"), "Fig. 9 sweep: number of points", "n", "count",
+          "Study layout", "Rows of the Fig. 9 table (rebuild to change)", lower=2, lower_open=False, upper=500),
+)
+
 STUDY_DEFAULTS = {
     "fig2": {"ranges": ["50 mi", "100 mi", "150 mi", "200 mi"], "battery_mass_min": "200 lb",
              "battery_mass_max": "4000 lb", "points": 39},
     "fig3": {"speed_min": "20 mph", "speed_max": "100 mph", "points": 17},
     "fig4": {"battery_mass_min": "500 lb", "battery_mass_max": "1500 lb", "points": 11},
+    "fig9": {"battery_mass_min": "250 lb", "battery_mass_max": "2500 lb", "points": 51},
 }
 
 SECTIONS = ("vehicle", "environment", "battery", "drivetrain", "requirements")

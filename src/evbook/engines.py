@@ -1,0 +1,896 @@
+"""Recalculate the formulas of an .xlsx workbook with independent engines.
+
+A workbook written by xlsxwriter carries, for every formula, a cached value that
+evbook computed in Python. Spreadsheet readers that do not recalculate show that
+cached value, so it must be what a real spreadsheet computes from the formula.
+This module checks that with two engines that do not share code with evbook:
+
+``formulas`` (pure Python, always installed)
+    :func:`recalculate_formulas`, or :class:`FormulasModel` to recalculate the
+    same workbook several times with different inputs.
+LibreOffice headless (optional, ``soffice`` on the PATH)
+    :func:`recalculate_libreoffice` converts the workbooks with a private user
+    profile that forces a full recalculation on load, then reads the new
+    cached values back.
+
+Both return ``{(sheet, "A1"): value}`` for the formula cells, like
+:func:`cached_values` does for the values stored in the file, and
+:func:`compare` lists the cells where two such dicts disagree.
+
+Values are plain Python: ``float`` for every number (integers included),
+``str``, ``bool``, ``None`` for an empty result, and :class:`EngineError` (a
+``str`` subclass such as ``EngineError("#DIV/0!")``) for a spreadsheet error;
+test for the latter with :func:`is_error`.
+
+Where the engines agree and differ (``formulas`` 1.3.4, LibreOffice 7.4.7,
+tested; Excel's behaviour is that of LibreOffice except where noted):
+
+* Same results: + - * / ^, comparisons of values that are not near-equal,
+  IF (number or text branches), AND, OR, NOT, ISNUMBER, ISTEXT, ISERROR,
+  ISNA, IFERROR, NA, MIN, MAX, SUM, AVERAGE, COUNT, COUNTIF, SUMIF,
+  SUMPRODUCT, INDEX and MATCH (exact and type 1) over a defined name of a
+  range, VLOOKUP, ABS, SIGN, INT, MOD, SQRT, EXP, LN, LOG10, POWER, SIN, COS,
+  TAN, ASIN, ACOS, ATAN, ATAN2, PI, RADIANS, DEGREES, ROUND, ROUNDUP,
+  ROUNDDOWN, CEILING, FLOOR, FIXED, LEN, LOWER, UPPER, VALUE, CONCATENATE;
+  XOR, IFS, MAXIFS and CONCAT only when written with the ``_xlfn.`` prefix
+  (xlsxwriter's ``use_future_functions``), else LibreOffice and Excel give
+  ``#NAME?``. TEXT with "0", "0.0", "#,##0", "0%", "0.000E+00" formats,
+  unless the value is exactly halfway (below).
+* ``"text"&x`` with a number x: ``formulas`` writes Python's repr
+  (``0.30000000000000004``, ``2.5e-07``), LibreOffice 15 significant digits
+  (``0.3``, ``0.00000025``). Use ``TEXT(ROUND(x, n), "0.0")``.
+* TEXT rounds halves to even in ``formulas`` (``TEXT(2.5,"0")`` is "2",
+  ``TEXT(0.125,"0.00")`` is "0.12"); spreadsheets round away from zero. ROUND
+  itself agrees, so ``TEXT(ROUND(x, n), ...)`` is safe. ``TEXT(-0.04,"0.0")``:
+  "-0.0" against "0.0". ``TEXT(x,"General")`` is ``#VALUE!`` in ``formulas``.
+* ``=``, ``<``, ``>`` on near-equal floats: LibreOffice (like Excel) treats
+  values equal to about 15 digits as equal (``0.1+0.2=0.3`` is TRUE) and
+  returns 0 for ``0.1+0.2-0.3``; ``formulas`` compares exactly. Compare
+  computed values with a margin, never at the exact boundary.
+* ``"x"&TRUE`` is "xTRUE" in ``formulas`` and Excel, "x1" in LibreOffice;
+  SUM over a range holding TRUE counts it as 1 in LibreOffice only;
+  ISLOGICAL of a computed boolean is FALSE in ``formulas``; ISNUMBER(range)
+  differs. Avoid booleans in text and sums.
+* ``formulas`` ignores sheet-scoped defined names (``#REF!``), cannot parse
+  a number like ``1E6`` (write ``1E+6``) and resolves every reference to a
+  sheet whose name contains an apostrophe to ``#REF!``; for the last two
+  :class:`FormulasModel` raises :class:`UnsupportedWorkbook`.
+* Errors may differ in kind (``SQRT(-1)``: ``#NUM!`` against ``#VALUE!``;
+  ``INDEX`` out of range: ``#REF!`` against ``#VALUE!``), which is why
+  :func:`compare` counts every error as a mismatch.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import math
+import os
+import shutil
+import signal
+import subprocess
+import tempfile
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+__all__ = [
+    "EngineError",
+    "EngineUnavailable",
+    "FormulasModel",
+    "LibreOfficeError",
+    "Mismatch",
+    "UnsupportedWorkbook",
+    "ERROR_CODES",
+    "LIBREOFFICE_RECALC_XCU",
+    "cached_values",
+    "compare",
+    "defined_names",
+    "find_soffice",
+    "formula_cells",
+    "is_error",
+    "libreoffice_available",
+    "libreoffice_recalc_files",
+    "recalculate_formulas",
+    "recalculate_libreoffice",
+]
+
+#: Spreadsheet error codes, as written in an .xlsx file.
+ERROR_CODES = frozenset(
+    {"#NULL!", "#DIV/0!", "#VALUE!", "#REF!", "#NAME?", "#NUM!", "#N/A", "#GETTING_DATA"}
+)
+
+#: LibreOffice user-profile settings that make it recalculate every formula of
+#: an xlsx (OOXMLRecalcMode) or ods (ODFRecalcMode) file on load: 0 = always.
+#: Identical to ``shared/notes/libreoffice-recalc.xcu``; it is installed as
+#: ``user/registrymodifications.xcu`` of a throw-away profile.
+LIBREOFFICE_RECALC_XCU = """\
+<?xml version="1.0" encoding="UTF-8"?>
+<oor:items xmlns:oor="http://openoffice.org/2001/registry" xmlns:xs="http://www.w3.org/2001/XMLSchema" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance">
+<item oor:path="/org.openoffice.Office.Calc/Formula/Load"><prop oor:name="OOXMLRecalcMode" oor:op="fuse"><value>0</value></prop></item>
+<item oor:path="/org.openoffice.Office.Calc/Formula/Load"><prop oor:name="ODFRecalcMode" oor:op="fuse"><value>0</value></prop></item>
+</oor:items>
+"""
+
+#: Export filter for ``soffice --convert-to``.
+_XLSX_FILTER = "xlsx:Calc MS Excel 2007 XML"
+
+#: Name under which :class:`FormulasModel` copies a workbook before loading it,
+#: so that the ``formulas`` package's cell keys do not depend on the caller's
+#: file name (it fails on names with brackets, for one).
+_FORMULAS_BOOK = "workbook.xlsx"
+
+Cell = tuple[str, str]
+
+
+# --------------------------------------------------------------------------
+# Values and errors
+# --------------------------------------------------------------------------
+
+
+class EngineError(str):
+    """A spreadsheet error value, such as ``#DIV/0!``, as a string.
+
+    It compares equal to the plain string of its code, but
+    :func:`is_error` tells it apart from a formula that returns that text.
+    """
+
+    __slots__ = ()
+
+    def __repr__(self):
+        return f"EngineError({str.__repr__(self)})"
+
+
+def is_error(value) -> bool:
+    """Tell whether `value` is a spreadsheet error.
+
+    Parameters
+    ----------
+    value : object
+        A value from :func:`recalculate_formulas`,
+        :func:`recalculate_libreoffice` or :func:`cached_values`.
+
+    Returns
+    -------
+    bool
+        True for an :class:`EngineError`; False for everything else, including
+        a plain ``str`` that happens to read ``"#N/A"``.
+    """
+    return isinstance(value, EngineError)
+
+
+class EngineUnavailable(Exception):
+    """The requested engine (LibreOffice's ``soffice``) is not installed."""
+
+
+class LibreOfficeError(RuntimeError):
+    """``soffice`` ran but did not produce the converted workbook(s).
+
+    Parameters
+    ----------
+    message : str
+        What went wrong.
+    stdout, stderr : str, optional
+        What ``soffice`` printed.
+    """
+
+    def __init__(self, message, stdout="", stderr=""):
+        self.stdout = stdout
+        self.stderr = stderr
+        detail = "\n".join(s.strip() for s in (stdout, stderr) if s and s.strip())
+        super().__init__(f"{message}\n{detail}" if detail else message)
+
+
+class UnsupportedWorkbook(ValueError):
+    """The workbook uses something the ``formulas`` engine cannot evaluate."""
+
+
+def _excel_serial(value, epoch) -> float:
+    from openpyxl.utils.datetime import to_excel
+
+    return float(to_excel(value, epoch))
+
+
+def _plain(value, epoch=None):
+    """Convert an engine's or openpyxl's value to a plain Python value."""
+    import numpy as np
+
+    if value is None or isinstance(value, EngineError):
+        return value
+    if _is_xlerror(value):
+        return EngineError(str(value))
+    if _is_empty(value):
+        return None
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    if isinstance(value, (int, float, np.integer, np.floating)):
+        return float(value)
+    if isinstance(value, str):
+        return str(value)
+    if isinstance(value, (_dt.datetime, _dt.date, _dt.time, _dt.timedelta)):
+        return _excel_serial(value, epoch)
+    if isinstance(value, np.ndarray) and value.size == 1:
+        return _plain(value.ravel()[0], epoch)
+    return value
+
+
+def _is_empty(value) -> bool:
+    # The formulas package (through schedula) marks an empty value with the
+    # str subclass ``schedula.EMPTY``; test it before treating strs as text.
+    try:
+        import schedula
+    except ImportError:  # pragma: no cover
+        return False
+    return value is schedula.EMPTY
+
+
+def _is_xlerror(value) -> bool:
+    try:
+        from formulas.tokens.operand import XlError
+    except ImportError:  # pragma: no cover - other formulas versions
+        return type(value).__name__ == "XlError"
+    return isinstance(value, XlError)
+
+
+# --------------------------------------------------------------------------
+# Reading a workbook with openpyxl
+# --------------------------------------------------------------------------
+
+
+def _load(path, data_only):
+    import openpyxl
+
+    return openpyxl.load_workbook(os.fspath(path), data_only=data_only)
+
+
+def _cells_of_ref(ref: str) -> list[str]:
+    from openpyxl.utils.cell import get_column_letter, range_boundaries
+
+    min_col, min_row, max_col, max_row = range_boundaries(ref.replace("$", ""))
+    return [
+        f"{get_column_letter(c)}{r}"
+        for r in range(min_row, max_row + 1)
+        for c in range(min_col, max_col + 1)
+    ]
+
+
+def _formula_cells_of(wb) -> dict[Cell, str]:
+    out: dict[Cell, str] = {}
+    for ws in wb.worksheets:
+        for row in ws.iter_rows():
+            for c in row:
+                if c.data_type != "f":
+                    continue
+                v = c.value
+                if isinstance(v, str):
+                    out[(ws.title, c.coordinate)] = v
+                    continue
+                text = getattr(v, "text", None) or str(v)
+                ref = getattr(v, "ref", None)
+                for addr in _cells_of_ref(ref) if ref else [c.coordinate]:
+                    out[(ws.title, addr)] = text
+    return out
+
+
+def formula_cells(path) -> dict[Cell, str]:
+    """List the formula cells of a workbook.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        An .xlsx file.
+
+    Returns
+    -------
+    dict
+        ``{(sheet, "A1"): "=formula"}`` in sheet and row order. The text is as
+        stored in the file (functions newer than Excel 2007 keep their
+        ``_xlfn.`` prefix). Every cell of an array formula is listed, each with
+        the formula text of the array.
+    """
+    wb = _load(path, data_only=False)
+    try:
+        return _formula_cells_of(wb)
+    finally:
+        wb.close()
+
+
+def _read_values(path, cells: Iterable[Cell]) -> dict[Cell, Any]:
+    """Cached values of `cells`, read with ``data_only=True`` (never saved)."""
+    wb = _load(path, data_only=True)
+    try:
+        out = {}
+        for sheet, addr in cells:
+            if sheet not in wb.sheetnames:
+                continue
+            c = wb[sheet][addr]
+            if c.data_type == "e" and c.value is not None:
+                out[(sheet, addr)] = EngineError(str(c.value))
+            else:
+                out[(sheet, addr)] = _plain(c.value, wb.epoch)
+        return out
+    finally:
+        wb.close()
+
+
+def cached_values(path) -> dict[Cell, Any]:
+    """Read the cached (stored) results of a workbook's formula cells.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        An .xlsx file.
+
+    Returns
+    -------
+    dict
+        ``{(sheet, "A1"): value}`` for every cell of :func:`formula_cells`.
+        ``None`` means no cached value or an empty-text result; dates and
+        times are returned as Excel serial numbers.
+    """
+    return _read_values(path, formula_cells(path))
+
+
+def defined_names(path, include_local=False) -> dict[str, tuple[str, str]]:
+    """Resolve the workbook's defined names to cells or ranges.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        An .xlsx file.
+    include_local : bool, default False
+        Also list names scoped to one sheet, keyed ``"Sheet!Name"``.
+        (The ``formulas`` engine ignores such names: a formula using one
+        evaluates to ``#REF!`` there.)
+
+    Returns
+    -------
+    dict
+        ``{name: (sheet, "C7")}`` or ``{name: (sheet, "C8:C12")}``, without
+        ``$``. Names that are not a single range of one sheet (constants,
+        formulas, unions, ``#REF!``) and hidden or built-in ``_xlnm.`` names
+        are left out.
+    """
+    import openpyxl
+
+    wb = openpyxl.load_workbook(os.fspath(path), read_only=True)
+    try:
+        scopes = [("", wb.defined_names)]
+        if include_local:
+            scopes += [(ws.title + "!", ws.defined_names) for ws in wb.worksheets]
+        out = {}
+        for prefix, names in scopes:
+            for name, dn in names.items():
+                if dn.hidden or name.startswith("_xlnm."):
+                    continue
+                try:
+                    dests = list(dn.destinations)
+                except Exception:  # not a reference
+                    continue
+                if len(dests) != 1:
+                    continue
+                sheet, ref = dests[0]
+                out[prefix + name] = (sheet, ref.replace("$", ""))
+        return out
+    finally:
+        wb.close()
+
+
+# --------------------------------------------------------------------------
+# The ``formulas`` engine
+# --------------------------------------------------------------------------
+
+
+class FormulasModel:
+    """A workbook loaded into the ``formulas`` engine, ready to recalculate.
+
+    Loading is the slow part (about a second for a few hundred formulas), so
+    keep one model to evaluate several sets of inputs.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        An .xlsx file. It is copied to a private file before loading, so its
+        name and folder do not matter. External links are not followed.
+    circular : bool, default False
+        Allow circular references (iterative solution by ``formulas``).
+
+    Raises
+    ------
+    UnsupportedWorkbook
+        A sheet name contains an apostrophe (``formulas`` 1.3.4 resolves every
+        reference to such a sheet to ``#REF!``), or a formula cannot be parsed
+        (for one, ``1E6``: ``formulas`` needs ``1E+6``).
+    """
+
+    def __init__(self, path, circular=False):
+        import formulas
+        from formulas.errors import FormulaError
+
+        self.path = Path(path)
+        wb = _load(self.path, data_only=False)
+        try:
+            self.sheets = list(wb.sheetnames)
+            self.formula_cells = _formula_cells_of(wb)
+        finally:
+            wb.close()
+        bad = [s for s in self.sheets if "'" in s]
+        if bad:
+            raise UnsupportedWorkbook(
+                f"{self.path}: the formulas engine cannot evaluate references to "
+                f"sheets whose name contains an apostrophe: {bad}"
+            )
+        self._sheet_of = {s.upper(): s for s in self.sheets}
+        with tempfile.TemporaryDirectory(prefix="evbook-formulas-") as tmp:
+            copy = Path(tmp) / _FORMULAS_BOOK
+            shutil.copyfile(self.path, copy)
+            try:
+                self._xl = formulas.ExcelModel().loads(str(copy)).finish(circular=circular)
+            except FormulaError as exc:
+                raise UnsupportedWorkbook(self._explain(exc)) from exc
+        self._nodes = {
+            k for k in self._xl.dsp.data_nodes if isinstance(k, str)
+        }
+
+    def _explain(self, exc) -> str:
+        text = exc.args[1] if len(exc.args) > 1 else str(exc)
+        where = [f"{s}!{a}" for (s, a), f in self.formula_cells.items() if f == text]
+        at = f" at {', '.join(where[:5])}" if where else ""
+        return f"{self.path}: the formulas engine cannot parse {text!r}{at}"
+
+    def key(self, sheet: str, addr: str) -> str:
+        """The ``formulas`` package's name of a cell.
+
+        Parameters
+        ----------
+        sheet : str
+            Sheet name as in the workbook (any case).
+        addr : str
+            Cell address, ``"C7"`` or ``"$C$7"``.
+
+        Returns
+        -------
+        str
+            E.g. ``"'[workbook.xlsx]INPUTS'!C7"`` (sheet upper-cased, the book
+            named after the private copy).
+        """
+        return f"'[{_FORMULAS_BOOK}]{sheet.upper()}'!{addr.replace('$', '').upper()}"
+
+    def calculate(self, inputs: Mapping[Cell, Any] | None = None) -> dict[Cell, Any]:
+        """Evaluate every formula.
+
+        Parameters
+        ----------
+        inputs : mapping, optional
+            ``{(sheet, "C7"): value}`` replacing the values of those cells.
+            A formula cell can be overridden too (its formula is then skipped).
+
+        Returns
+        -------
+        dict
+            ``{(sheet, "A1"): value}`` for the formula cells, in the workbook's
+            order, with plain values (see the module docstring). A formula cell
+            the engine did not compute is absent.
+
+        Raises
+        ------
+        KeyError
+            An input cell is on no sheet of the workbook, or no formula refers
+            to it (overriding it would change nothing).
+        """
+        given = {}
+        for (sheet, addr), value in (inputs or {}).items():
+            if sheet.upper() not in self._sheet_of:
+                raise KeyError(f"input {sheet}!{addr}: no sheet {sheet!r} in {self.path}")
+            k = self.key(sheet, addr)
+            if k not in self._nodes:
+                raise KeyError(
+                    f"input {sheet}!{addr}: no formula of {self.path} depends on that cell"
+                )
+            given[k] = value
+        sol = self._xl.calculate(inputs=given) if given else self._xl.calculate()
+        return self._collect(sol)
+
+    def _collect(self, sol) -> dict[Cell, Any]:
+        import numpy as np
+        from openpyxl.utils.cell import column_index_from_string, coordinate_from_string
+
+        single: dict[Cell, Any] = {}
+        blocks = []
+        for value in sol.values():
+            rngs = getattr(value, "ranges", None)
+            if not rngs or len(rngs) != 1:
+                continue
+            r = rngs[0]
+            if r.get("filename") != _FORMULAS_BOOK or r.get("sheet") not in self._sheet_of:
+                continue
+            sheet = self._sheet_of[r["sheet"]]
+            try:
+                r1, r2, c1, c2 = int(r["r1"]), int(r["r2"]), int(r["n1"]), int(r["n2"])
+            except (KeyError, TypeError, ValueError):
+                continue
+            arr = np.asarray(value.value, dtype=object)
+            if arr.ndim != 2:
+                arr = arr.reshape(1, -1) if arr.ndim < 2 else arr
+            if r1 == r2 and c1 == c2:
+                single[(sheet, r["ref"].replace("$", ""))] = arr[0, 0] if arr.size else None
+            else:
+                blocks.append((sheet, r1, r2, c1, c2, arr))
+        out = {}
+        for cell in self.formula_cells:
+            if cell in single:
+                out[cell] = _plain(single[cell])
+                continue
+            sheet, addr = cell
+            col, row = coordinate_from_string(addr)
+            col = column_index_from_string(col)
+            for s, r1, r2, c1, c2, arr in blocks:
+                if s == sheet and r1 <= row <= r2 and c1 <= col <= c2:
+                    i, j = row - r1, col - c1
+                    if i < arr.shape[0] and j < arr.shape[1]:
+                        out[cell] = _plain(arr[i, j])
+                        break
+        return out
+
+
+def recalculate_formulas(path, inputs=None, circular=False) -> dict[Cell, Any]:
+    """Recalculate every formula of a workbook with the ``formulas`` package.
+
+    Parameters
+    ----------
+    path : str or os.PathLike
+        An .xlsx file (any name, any folder).
+    inputs : mapping, optional
+        ``{(sheet, "C7"): value}`` overriding cells before the calculation,
+        e.g. ``{("Inputs", "C7"): 40.0}``.
+    circular : bool, default False
+        Allow circular references.
+
+    Returns
+    -------
+    dict
+        ``{(sheet, "A1"): value}`` for the formula cells only (input cells are
+        left out), sheet names as in the workbook, addresses without ``$``.
+        Values are ``float``, ``str``, ``bool``, ``None`` or
+        :class:`EngineError`.
+
+    See Also
+    --------
+    FormulasModel : load once, calculate several times.
+    """
+    return FormulasModel(path, circular=circular).calculate(inputs)
+
+
+# --------------------------------------------------------------------------
+# LibreOffice
+# --------------------------------------------------------------------------
+
+_SOFFICE_PLACES = (
+    "/usr/bin/soffice",
+    "/usr/lib/libreoffice/program/soffice",
+    "/opt/libreoffice/program/soffice",
+    "/snap/bin/libreoffice",
+    "/Applications/LibreOffice.app/Contents/MacOS/soffice",
+    r"C:\Program Files\LibreOffice\program\soffice.exe",
+)
+
+
+def find_soffice() -> str:
+    """Locate LibreOffice's ``soffice`` program.
+
+    Looks at the ``EVBOOK_SOFFICE`` environment variable, then ``soffice``
+    and ``libreoffice`` on the PATH, then the usual install folders.
+
+    Returns
+    -------
+    str
+        Path of the program.
+
+    Raises
+    ------
+    EngineUnavailable
+        LibreOffice is not installed.
+    """
+    env = os.environ.get("EVBOOK_SOFFICE")
+    if env:
+        found = shutil.which(env)
+        if found:
+            return found
+        raise EngineUnavailable(f"EVBOOK_SOFFICE={env!r} is not an executable program")
+    for name in ("soffice", "libreoffice"):
+        found = shutil.which(name)
+        if found:
+            return found
+    for place in _SOFFICE_PLACES:
+        if os.path.isfile(place) and os.access(place, os.X_OK):
+            return place
+    raise EngineUnavailable(
+        "LibreOffice is not installed (no 'soffice' on the PATH). On Debian/Ubuntu: "
+        "apt-get install -y --no-install-recommends libreoffice-calc-nogui"
+    )
+
+
+def libreoffice_available() -> bool:
+    """Tell whether :func:`find_soffice` finds LibreOffice.
+
+    Returns
+    -------
+    bool
+    """
+    try:
+        find_soffice()
+    except EngineUnavailable:
+        return False
+    return True
+
+
+def _as_path_list(paths) -> list:
+    if isinstance(paths, (str, os.PathLike)):
+        return [paths]
+    return list(paths)
+
+
+def _run_soffice(soffice, files: list[Path], outdir: Path, timeout: float) -> None:
+    with tempfile.TemporaryDirectory(prefix="evbook-lo-profile-") as profile:
+        user = Path(profile) / "user"
+        user.mkdir()
+        (user / "registrymodifications.xcu").write_text(LIBREOFFICE_RECALC_XCU, encoding="utf-8")
+        cmd = [
+            soffice,
+            f"-env:UserInstallation={Path(profile).as_uri()}",
+            "--headless",
+            "--norestore",
+            "--nologo",
+            "--convert-to",
+            _XLSX_FILTER,
+            "--outdir",
+            str(outdir),
+            *(str(f) for f in files),
+        ]
+        env = dict(os.environ)
+        env.setdefault("HOME", profile)
+        proc = subprocess.Popen(
+            cmd,
+            stdin=subprocess.DEVNULL,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            text=True,
+            env=env,
+            start_new_session=True,
+        )
+        try:
+            out, err = proc.communicate(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            try:
+                os.killpg(proc.pid, signal.SIGKILL)
+            except (ProcessLookupError, PermissionError):
+                proc.kill()
+            out, err = proc.communicate()
+            raise LibreOfficeError(
+                f"soffice did not finish converting {len(files)} file(s) in {timeout:g} s",
+                out,
+                err,
+            ) from None
+    if proc.returncode != 0:
+        raise LibreOfficeError(f"soffice exited with status {proc.returncode}", out, err)
+    missing = [f for f in files if not (outdir / (f.stem + ".xlsx")).is_file()]
+    if missing:
+        raise LibreOfficeError(
+            "soffice did not convert " + ", ".join(str(m) for m in missing), out, err
+        )
+
+
+def libreoffice_recalc_files(paths, outdir, timeout=None) -> list[Path]:
+    """Write LibreOffice-recalculated copies of workbooks.
+
+    Parameters
+    ----------
+    paths : path or iterable of paths
+        .xlsx files, converted in one ``soffice`` call (they share its
+        start-up of about a second). Their file names must differ.
+    outdir : str or os.PathLike
+        Folder for the copies (created if needed); a copy keeps its
+        original's name with the suffix ``.xlsx``.
+    timeout : float, optional
+        Seconds allowed for the ``soffice`` call; default 120 plus 30 per file.
+
+    Returns
+    -------
+    list of pathlib.Path
+        The copies, in the order of `paths`.
+
+    Raises
+    ------
+    EngineUnavailable
+        LibreOffice is not installed.
+    LibreOfficeError
+        ``soffice`` failed, timed out (it is then killed) or did not write a copy.
+    FileNotFoundError
+        An input file does not exist.
+    ValueError
+        Two inputs would have the same copy, or a copy would replace its original.
+    """
+    soffice = find_soffice()
+    files = [Path(p).resolve() for p in _as_path_list(paths)]
+    outdir = Path(outdir).resolve()
+    for f in files:
+        if not f.is_file():
+            raise FileNotFoundError(f"no such workbook: {f}")
+        if outdir / (f.stem + ".xlsx") == f:
+            raise ValueError(f"converting {f} into {outdir} would overwrite it")
+    targets = [outdir / (f.stem + ".xlsx") for f in files]
+    if len(set(targets)) != len(targets):
+        raise ValueError("two workbooks have the same file name; convert them separately")
+    outdir.mkdir(parents=True, exist_ok=True)
+    for t in targets:
+        if t.exists():
+            t.unlink()
+    limit = timeout if timeout is not None else 120 + 30 * len(files)
+    _run_soffice(soffice, files, outdir, limit)
+    return targets
+
+
+def recalculate_libreoffice(paths, outdir=None, timeout=None) -> dict[Any, dict[Cell, Any]]:
+    """Recalculate workbooks with LibreOffice headless and read the results.
+
+    LibreOffice normally trusts the cached values of an xlsx file; it is run
+    with a throw-away user profile holding :data:`LIBREOFFICE_RECALC_XCU`,
+    which makes it recalculate every formula on load. The converted copies'
+    values are read with openpyxl (``data_only=True``) for the cells that are
+    formulas in the original.
+
+    Parameters
+    ----------
+    paths : path or iterable of paths
+        .xlsx files, converted in one ``soffice`` call (or one per file
+        when two have the same file name and `outdir` is not given).
+    outdir : str or os.PathLike, optional
+        Keep the recalculated copies there; by default they go to a temporary
+        folder that is removed afterwards.
+    timeout : float, optional
+        Seconds allowed per ``soffice`` call (see
+        :func:`libreoffice_recalc_files`).
+
+    Returns
+    -------
+    dict
+        ``{path: {(sheet, "A1"): value}}``, keyed by the items of `paths` as
+        given (a single path gives a one-item dict). LibreOffice stores
+        numbers with 15 significant digits, so compare with a relative
+        tolerance (:func:`compare` does).
+
+    Raises
+    ------
+    EngineUnavailable
+        LibreOffice is not installed.
+    LibreOfficeError
+        The conversion failed or timed out.
+    """
+    items = _as_path_list(paths)
+    if not items:
+        return {}
+    with tempfile.TemporaryDirectory(prefix="evbook-lo-out-") as tmp:
+        target = Path(outdir) if outdir is not None else Path(tmp)
+        if outdir is None and len({Path(p).stem for p in items}) != len(items):
+            # Same file names: give each its own folder.
+            copies = [
+                libreoffice_recalc_files([p], Path(tmp) / str(i), timeout)[0]
+                for i, p in enumerate(items)
+            ]
+        else:
+            copies = libreoffice_recalc_files(items, target, timeout)
+        return {
+            p: _read_values(copy, formula_cells(p)) for p, copy in zip(items, copies, strict=True)
+        }
+
+
+# --------------------------------------------------------------------------
+# Comparing results
+# --------------------------------------------------------------------------
+
+
+def _ref(sheet: str, addr: str) -> str:
+    plain = sheet.replace("_", "").isalnum()
+    name = sheet if plain else "'" + sheet.replace("'", "''") + "'"
+    return f"{name}!{addr}"
+
+
+@dataclass(frozen=True)
+class Mismatch:
+    """A cell whose two values disagree.
+
+    Attributes
+    ----------
+    sheet, cell : str
+        Where, e.g. ``"Calc"`` and ``"B7"``.
+    expected, actual : object
+        The two values (``actual`` is None when missing).
+    reason : str
+        Why they differ, in words.
+    """
+
+    sheet: str
+    cell: str
+    expected: Any
+    actual: Any
+    reason: str
+
+    @property
+    def ref(self) -> str:
+        """The cell as a spreadsheet reference, e.g. ``'Road load'!B7``."""
+        return _ref(self.sheet, self.cell)
+
+    def __str__(self):
+        return f"{self.ref}: expected {self.expected!r}, got {self.actual!r} ({self.reason})"
+
+
+def _is_number(v) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def _differs(a, b, rtol, atol) -> str | None:
+    if is_error(a) or is_error(b):
+        return "error value"
+    if a in (None, "") and b in (None, ""):
+        return None
+    if _is_number(a) and _is_number(b):
+        a, b = float(a), float(b)
+        if math.isfinite(a) and math.isfinite(b):
+            diff = abs(a - b)
+            if diff <= max(rtol * max(abs(a), abs(b)), atol):
+                return None
+            scale = max(abs(a), abs(b))
+            return f"relative difference {diff / scale:.3g}" if scale else "numbers differ"
+        return "non-finite number"
+    if type(a) is not type(b) and not (isinstance(a, str) and isinstance(b, str)):
+        return f"type {type(a).__name__} vs {type(b).__name__}"
+    return None if a == b else "values differ"
+
+
+def compare(expected: Mapping, actual: Mapping, rtol=1e-9, atol=1e-12) -> list[Mismatch]:
+    """List the cells where two ``{(sheet, "A1"): value}`` dicts disagree.
+
+    Parameters
+    ----------
+    expected : mapping
+        The reference values, e.g. :func:`cached_values` of a workbook; every
+        key is checked.
+    actual : mapping
+        The values to check, e.g. :func:`recalculate_formulas`. Keys absent
+        from `expected` are ignored; keys of `expected` absent here are
+        mismatches.
+    rtol : float, default 1e-9
+        Relative tolerance for numbers. LibreOffice writes 15 significant
+        digits (relative error up to 5e-15) and the engines may order
+        operations differently, so exact equality is too strict; 1e-9 is far
+        below any engineering significance.
+    atol : float, default 1e-12
+        Absolute tolerance, for results that should be zero: one engine's
+        ``0.1+0.2-0.3`` is 5.6e-17, LibreOffice's is 0, and no relative
+        tolerance accepts a difference from zero. Keep it below the smallest
+        meaningful magnitude of the workbook's values (evbook's are in SI
+        units, none near 1e-12).
+
+    Returns
+    -------
+    list of Mismatch
+        In the order of `expected`; empty when all agree.
+
+    Notes
+    -----
+    Numbers (``int`` or ``float``) agree within the tolerances; strings and
+    booleans must be equal (``True`` is not ``1``); ``None`` and ``""`` both
+    mean an empty result and agree; an error value on either side is always a
+    mismatch, even the same error on both.
+    """
+    out = []
+    for key, exp in expected.items():
+        sheet, cell = key
+        if key not in actual:
+            out.append(Mismatch(sheet, cell, exp, None, "missing"))
+            continue
+        got = actual[key]
+        why = _differs(exp, got, rtol, atol)
+        if why:
+            out.append(Mismatch(sheet, cell, exp, got, why))
+    return out
