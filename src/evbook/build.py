@@ -18,6 +18,7 @@ class BuildReport:
     results: dict
     formula_count: int
     warnings: list = field(default_factory=list)
+    dynamic: object = None
 
     def summary(self) -> str:
         r = self.results
@@ -34,6 +35,14 @@ class BuildReport:
         lines.append(f"  battery mass needed     {mass:10.1f} kg" if isinstance(mass, float)
                      else f"  battery mass needed     {mass}")
         lines.append(f"  specific energy needed  {r['range_required_specific_energy']:10.4f} MJ/kg")
+        if self.dynamic is not None:
+            run = self.dynamic.run
+            t = f"{run.time_to_60:10.2f} s" if run.reached else f"  {self.dynamic.time_text}"
+            lines.append(f"  0-60 mph time           {t}  (Python, eqs. 17-23)")
+            lines.append(f"  traction limited        {run.traction_limited_share * 100:10.1f} % of the run")
+            lines.append(f"  peak motor power        {run.peak_motor_power / 1000:10.2f} kW")
+            lines.append(f"  peak battery power      {run.peak_battery_power / 1000:10.2f} kW")
+            lines.append(f"  peak battery current    {run.peak_battery_current:10.1f} A")
         return "\n".join(lines)
 
 
@@ -57,7 +66,15 @@ def build_workbook(input_file, output=None) -> BuildReport:
                          f"the trip descends so steeply that its road load is {results['range_road_load']:.0f} N "
                          "at the range speed; the range model (eqs. 6-16) needs a positive road load",
                          line=inp.items["requirements_average_grade"].line, source=inp.source)
-    data, book = render(inp, results)
+    dynamic = None
+    if inp.motor is not None:
+        from .dynamic_sheets import compute
+
+        try:
+            dynamic = compute(inp)
+        except ValueError as exc:      # contradictory inputs the loader cannot see alone
+            raise InputError("vehicle", str(exc), source=inp.source) from None
+    data, book = render(inp, results, dynamic)
     try:
         write_atomic(data, out)
     except OSError as exc:
@@ -65,4 +82,9 @@ def build_workbook(input_file, output=None) -> BuildReport:
     warnings = []
     if not results["range_feasible"]:
         warnings.append(f"requirements.range: {results['range_required_battery_mass']}; no battery mass reaches it")
-    return BuildReport(out, results, book.formula_count, warnings)
+    if dynamic is not None and not dynamic.run.reached:
+        warnings.append(f"0-60 mph: {dynamic.time_text}")
+    elif dynamic is not None and dynamic.run.time_to_60 > inp.si["requirements_zero_to_sixty"]:
+        warnings.append(f"requirements.zero_to_sixty: the simulated 0-60 mph time {dynamic.run.time_to_60:.2f} s "
+                        f"misses the {inp.si['requirements_zero_to_sixty']:g} s target")
+    return BuildReport(out, results, book.formula_count, warnings, dynamic)

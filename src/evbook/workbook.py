@@ -200,6 +200,20 @@ class Writer:
         self.ws_sweeps = wb.add_worksheet(SHEET_SWEEPS)
         self.ws_checks = wb.add_worksheet(SHEET_CHECKS)
         self.input_cells: dict = {}       # name -> (row, col) of the user's value cell
+        self.extra_sheets, self.extra_titles = [], {}
+        if dynamic is not None:
+            from . import dynamic_sheets as ds
+
+            self.ws_dyn = wb.add_worksheet(ds.SHEET_DYN)
+            self.ws_trace = wb.add_worksheet(ds.SHEET_TRACE)
+            self.extra_sheets = [
+                (ds.SHEET_DYN, "0-60 mph run (Python, eqs. 17-23): summary, requirement, the inputs it was "
+                               "computed with and the staleness flag, the Fig. 9 battery-mass sweep"),
+                (ds.SHEET_TRACE, f"Time trace of the 0-60 mph run every {ds.TRACE_DT} s, with the Fig. 8 chart"),
+            ]
+            self.extra_titles = {self.ws_dyn: "Dynamic model: full-throttle 0-60 mph (paper Section III, "
+                                              "eqs. 17-23), computed in Python",
+                                 self.ws_trace: "Trace of the 0-60 mph run (Python-computed)"}
 
     # ------------------------------------------------------------------ inputs
     def write_inputs(self):
@@ -231,6 +245,10 @@ class Writer:
                 row += 1
             self._input_row(row, item)
             row += 1
+        if self.inputs.motor is not None:
+            from .dynamic_sheets import write_motor_inputs
+
+            row = write_motor_inputs(self, row)
         self.inputs_end_row = row
 
     def _input_row(self, row: int, item: InputItem):
@@ -435,6 +453,8 @@ class Writer:
              ("status_specific_energy", '=IF(req_margin_specific_energy>=0,"PASS","FAIL")'),
              "battery.specific_energy"),
         ]
+        if self.dynamic is not None:
+            rows += self._dynamic_requirement_rows(kw_hp)
         self.req_rows = {}
         for (req, target, name, label, formula, unit, us, cand, margin, status, cand_note) in rows:
             ws.write_string(row, 0, req, b.f_text)
@@ -485,6 +505,48 @@ class Writer:
         ws.write_string(row, 0, "The maximum cruise speed sets the rated (continuous) motor and battery power; "
                         "the 0-60 mph time sets the peak power (Dynamic sheet).", b.f_name)
         self.req_end_row = row + 1
+
+    def _dynamic_requirement_rows(self, kw_hp):
+        """0-60 mph rows of the Requirements sheet: over the Python-computed results."""
+        dyn, si, r = self.dynamic, self.si, self.r
+        run = dyn.run
+        target = ("=requirements_zero_to_sixty", si["requirements_zero_to_sixty"], "s")
+        r["req_zero_to_sixty_time"] = dyn.time_text
+        r["req_peak_motor_power"] = run.peak_motor_power / 1000
+        r["req_peak_motor_torque"] = run.peak_motor_torque
+        r["req_peak_battery_power"] = run.peak_battery_power / 1000
+        r["req_peak_battery_current"] = run.peak_battery_current
+        r["cand_time"] = si["requirements_zero_to_sixty"]
+        r["margin_time"] = (si["requirements_zero_to_sixty"] - run.time_to_60) if run.reached else "n/a"
+        r["status_time"] = "PASS" if run.reached and r["margin_time"] >= 0 else "FAIL"
+        r["cand_peak_battery_power"] = si["battery_max_power"] / 1000
+        r["margin_peak_battery_power"] = r["cand_peak_battery_power"] - r["req_peak_battery_power"]
+        r["status_peak_battery_power"] = "PASS" if r["margin_peak_battery_power"] >= -1e-9 else "FAIL"
+        r["cand_peak_battery_current"] = si["battery_max_power"] / si["battery_voltage"]
+        r["margin_peak_battery_current"] = r["cand_peak_battery_current"] - r["req_peak_battery_current"]
+        r["status_peak_battery_current"] = "PASS" if r["margin_peak_battery_current"] >= -1e-9 else "FAIL"
+        req = "0-60 mph time"
+        return [
+            (req, target, "req_zero_to_sixty_time", "Simulated 0-60 mph time (eqs. 17-23, Python)",
+             "=zero_to_sixty_time", "s", None, ("=requirements_zero_to_sixty", "cand_time"),
+             ("margin_time", "=zero_to_sixty_margin"), ("status_time", "=zero_to_sixty_status"),
+             "requirements.zero_to_sixty"),
+            (req, target, "req_peak_motor_power", "Peak motor power in the run", "=peak_motor_power", "kW",
+             (kw_hp, "hp"), None, None, None, "the motor curve gives it"),
+            (req, target, "req_peak_motor_torque", "Peak motor torque in the run", "=peak_motor_torque", "N*m",
+             None, None, None, None, "the motor curve gives it"),
+            (req, target, "req_peak_battery_power", "Peak battery power in the run", "=peak_battery_power", "kW",
+             (kw_hp, "hp"), ("=battery_max_power/1000", "cand_peak_battery_power"),
+             ("margin_peak_battery_power", "=req_cand_peak_battery_power-req_peak_battery_power"),
+             ("status_peak_battery_power", '=IF(req_margin_peak_battery_power>=-1E-9,"PASS","FAIL")'),
+             "battery.max_power (caps the motor)"),
+            (req, target, "req_peak_battery_current", "Peak battery current at the pack voltage",
+             "=peak_battery_current", "A", None,
+             ("=battery_max_power/battery_voltage", "cand_peak_battery_current"),
+             ("margin_peak_battery_current", "=req_cand_peak_battery_current-req_peak_battery_current"),
+             ("status_peak_battery_current", '=IF(req_margin_peak_battery_current>=-1E-9,"PASS","FAIL")'),
+             "battery.max_power / battery.voltage"),
+        ]
 
     # ------------------------------------------------------------------ sweeps
     def write_sweeps(self):
@@ -782,20 +844,29 @@ def _conv_value(conv: str) -> float:
     return num if op == "/" else 1.0 / num
 
 
-def render(inputs: Inputs, results: dict | None = None) -> tuple[bytes, Book]:
-    """Lay out the whole workbook in memory and return its bytes."""
+def render(inputs: Inputs, results: dict | None = None, dynamic=None) -> tuple[bytes, Book]:
+    """Lay out the whole workbook in memory and return its bytes.
+
+    ``dynamic`` is a :class:`evbook.dynamic_sheets.DynamicResults` (or None
+    for a workbook without the dynamic sheets).
+    """
     if results is None:
         results = model.steady_state(inputs.si)
+    results = dict(results)
     buf = io.BytesIO()
     wb = xlsxwriter.Workbook(buf, {"in_memory": True, "strings_to_formulas": False,
                                    "strings_to_numbers": False, "strings_to_urls": False})
     book = Book(wb)
-    w = Writer(book, inputs, results)
+    w = Writer(book, inputs, results, dynamic)
     w.write_inputs()
     w.write_steady_state()
     w.write_requirements()
     w.write_sweeps()
     w.write_checks()
+    if dynamic is not None:
+        from .dynamic_sheets import write_dynamic
+
+        write_dynamic(w, dynamic)
     w.write_key()
     w.write_banners()
     wb.close()

@@ -1,0 +1,329 @@
+"""The dynamic part of the workbook (paper Section III, eqs. 17-23).
+
+The 0-60 mph run is computed in Python (:mod:`evbook.dynamics`) at build
+time; its results are written as *Python-computed* constants, styled apart
+from live formulas. Next to them the sheet records the inputs the run was
+computed with and a live flag, ``dynamic_results_stale``, that turns TRUE as
+soon as one of those inputs is edited.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from xlsxwriter.utility import xl_rowcol_to_cell
+
+from . import model
+
+SHEET_DYN = "Dynamic"
+SHEET_TRACE = "Trace"
+TRACE_DT = 0.05          # s, the trace's output interval
+
+#: Inputs the dynamic model depends on (the staleness flag watches these).
+DYNAMIC_INPUTS = (
+    "vehicle_mass", "battery_mass", "vehicle_frontal_area", "vehicle_drag_coefficient", "vehicle_lift_coefficient",
+    "vehicle_rolling_resistance_coefficient", "vehicle_wheelbase", "vehicle_cg_height", "vehicle_drag_height",
+    "vehicle_front_weight_fraction", "vehicle_wheel_radius", "vehicle_driven_axle", "environment_air_density",
+    "environment_gravity", "environment_road_friction_coefficient", "environment_grade", "battery_max_power",
+    "battery_voltage", "drivetrain_gear_ratio", "studies_fig9_battery_mass_min", "studies_fig9_battery_mass_max",
+)
+
+
+@dataclass
+class DynamicResults:
+    """Everything the dynamic sheets show, computed by :func:`compute`."""
+
+    run: object                   # dynamics.ZeroToSixtyResult
+    trace: object                 # dynamics.ZeroToSixtyTrace
+    fig9_mass: np.ndarray         # kg
+    fig9_time: np.ndarray         # s, nan where 60 mph is not reached
+
+    @property
+    def time_text(self):
+        """The 0-60 time [s], or words when 60 mph is not reached."""
+        if self.run.reached:
+            return float(self.run.time_to_60)
+        return f"not reached: {self.run.reason}"
+
+
+def compute(inputs) -> DynamicResults:
+    """Run the 0-60 simulation and the Fig. 9 sweep for validated inputs."""
+    from . import dynamics
+
+    si = inputs.si
+    run = dynamics.simulate_zero_to_sixty(si, inputs.motor)
+    trace = run.trace(TRACE_DT)
+    s = model.sweep_positions(int(si["studies_fig9_points"]))
+    lo, hi = si["studies_fig9_battery_mass_min"], si["studies_fig9_battery_mass_max"]
+    masses = lo + (hi - lo) * s
+    times = dynamics.zero_to_sixty_vs_battery_mass(si, inputs.motor, masses)
+    return DynamicResults(run, trace, masses, times)
+
+
+def write_motor_inputs(w, row: int) -> int:
+    """The motor table on the Inputs sheet; names motor_speed, motor_torque, motor_efficiency."""
+    b, ws, motor = w.b, w.ws_inputs, w.inputs.motor
+    row += 1
+    ws.write_string(row, 0, "motor.curve: full-load curve (paper Fig. 6; linear between rows, no torque "
+                    "beyond the last speed)", b.f_subtitle)
+    row += 1
+    if motor.description:
+        ws.write_string(row, 0, motor.description, b.f_wrap)
+        ws.set_row(row, 45)
+        row += 1
+    heads = ["Row", "", f"Speed [{motor.speed_unit}]", f"Max torque [{motor.torque_unit}]", "Speed SI [rad/s]",
+             "Max torque SI [N*m]", "Efficiency [-]", ""]
+    for col, h in enumerate(heads):
+        ws.write_string(row, col, h, b.f_header)
+    row += 1
+    ws.write_string(row, 0, "units (as given)", b.f_name)
+    ws.write_string(row, 2, motor.speed_unit, b.f_text)
+    ws.write_string(row, 3, motor.torque_unit, b.f_text)
+    ws.write_string(row, 6, "-", b.f_text)
+    row += 1
+    first = row
+    speed_si, torque_si = motor.speed, motor.torque
+    for i, (sp, tq, eff) in enumerate(motor.rows):
+        ws.write_string(row, 0, f"motor.curve[{i}]", b.f_name)
+        for col, v in ((2, sp), (3, tq), (6, eff)):
+            ws.write_number(row, col, v, b.f_input)
+        ws.data_validation(row, 2, row, 3, {"validate": "decimal", "criteria": ">=", "value": 0,
+                                            "error_title": "Invalid input",
+                                            "error_message": "motor speeds and torques must be >= 0"})
+        ws.data_validation(row, 6, row, 6, {"validate": "custom",
+                                            "value": f"=AND({xl_rowcol_to_cell(row, 6)}>0,"
+                                                     f"{xl_rowcol_to_cell(row, 6)}<=1)",
+                                            "error_title": "Invalid input",
+                                            "error_message": "motor efficiency must be in (0, 1]"})
+        b.formula(ws, row, 4, f"={xl_rowcol_to_cell(row, 2)}*{motor.speed_factor!r}", float(speed_si[i]),
+                  b.f_formula_gen)
+        b.formula(ws, row, 5, f"={xl_rowcol_to_cell(row, 3)}*{motor.torque_factor!r}", float(torque_si[i]),
+                  b.f_formula_gen)
+        row += 1
+    last = row - 1
+    ws.write_comment(first, 2, "motor.curve: rows [speed, maximum torque, efficiency]; speeds increase from 0",
+                     {"x_scale": 2})
+    b.define("motor_speed", "Inputs", first, 4, last)
+    b.define("motor_torque", "Inputs", first, 5, last)
+    b.define("motor_efficiency", "Inputs", first, 6, last)
+    w.motor_rows = (first, last)
+    return row
+
+
+def write_dynamic(w, dyn: DynamicResults):
+    """The Dynamic sheet (summary, simulated-with inputs, Fig. 9) and the Trace sheet (Fig. 8)."""
+    b = w.b
+    ws = w.ws_dyn
+    run = dyn.run
+    si = w.si
+    ws.set_column("A:A", 46)
+    ws.set_column("B:B", 16)
+    ws.set_column("C:C", 9)
+    ws.set_column("D:D", 14)
+    ws.set_column("E:E", 9)
+    ws.set_column("F:F", 44)
+    ws.write_string(3, 0, "Purple cells were computed in Python at build time (solve_ivp, eqs. 17-23); they do not "
+                    "follow edits. Live formulas are black.", b.f_name)
+    ws.write_string(4, 0, "Dynamic results stale (inputs edited since the simulation)?", b.f_subtitle)
+    stale_row = 4
+    row = 6
+    for col, h in enumerate(["0-60 mph run (full throttle from rest)", "Value", "Unit", "US units", "Unit",
+                             "Defined name / note"]):
+        ws.write_string(row, col, h, b.f_header)
+    row += 1
+    hp = model.W_PER_HP
+    summary = [
+        ("0-60 mph time (eq. 17 integrated to 26.8224 m/s)", "zero_to_sixty_time", dyn.time_text, "s", None),
+        ("Share of the run traction limited (eq. 23 < eq. 21)", "traction_limited_share",
+         run.traction_limited_share * 100, "%", None),
+        ("Peak motor torque", "peak_motor_torque", run.peak_motor_torque, "N*m",
+         (run.peak_motor_torque / 1.3558179483314004, "lbf*ft")),
+        ("Peak motor power (mechanical)", "peak_motor_power", run.peak_motor_power / 1000, "kW",
+         (run.peak_motor_power / hp, "hp")),
+        ("Peak battery power (motor power / efficiency)", "peak_battery_power", run.peak_battery_power / 1000, "kW",
+         (run.peak_battery_power / hp, "hp")),
+        ("Peak battery current at the pack voltage", "peak_battery_current", run.peak_battery_current, "A", None),
+        ("Distance covered in the run", "zero_to_sixty_distance", run.distance, "m",
+         (run.distance / 0.3048, "ft")),
+    ]
+    for label, name, value, unit, us in summary:
+        ws.write_string(row, 0, label, b.f_text)
+        if isinstance(value, str):
+            ws.write_string(row, 1, value, b.f_python)
+        else:
+            ws.write_number(row, 1, float(value), b.f_python)
+        b.define(name, SHEET_DYN, row, 1)
+        ws.write_string(row, 2, unit, b.f_text)
+        if us is not None:
+            ws.write_number(row, 3, float(us[0]), b.f_python)
+            ws.write_string(row, 4, us[1], b.f_text)
+        ws.write_string(row, 5, name, b.f_name)
+        row += 1
+    # the requirement, live over the Python result
+    row += 1
+    ws.write_string(row, 0, "0-60 mph requirement", b.f_subtitle)
+    row += 1
+    target = si["requirements_zero_to_sixty"]
+    reached = run.reached
+    margin = (target - run.time_to_60) if reached else "n/a"
+    ws.write_string(row, 0, "Required 0-60 mph time (requirements.zero_to_sixty)", b.f_text)
+    b.formula(ws, row, 1, "=requirements_zero_to_sixty", target, b.f_formula)
+    ws.write_string(row, 2, "s", b.f_text)
+    row += 1
+    ws.write_string(row, 0, "Margin (required - simulated)", b.f_text)
+    b.formula(ws, row, 1, '=IF(ISNUMBER(zero_to_sixty_time),requirements_zero_to_sixty-zero_to_sixty_time,"n/a")',
+              margin, b.f_formula if reached else b.f_formula_gen)
+    b.define("zero_to_sixty_margin", SHEET_DYN, row, 1)
+    ws.write_string(row, 2, "s", b.f_text)
+    row += 1
+    status = "PASS" if reached and margin >= 0 else "FAIL"
+    ws.write_string(row, 0, "Status", b.f_text)
+    b.formula(ws, row, 1, '=IF(AND(ISNUMBER(zero_to_sixty_margin),N(zero_to_sixty_margin)>=0),"PASS","FAIL")',
+              status, b.f_check)
+    b.define("zero_to_sixty_status", SHEET_DYN, row, 1)
+    ws.conditional_format(row, 1, row, 1, {"type": "cell", "criteria": "==", "value": '"PASS"', "format": b.f_ok})
+    ws.conditional_format(row, 1, row, 1, {"type": "cell", "criteria": "==", "value": '"FAIL"', "format": b.f_bad})
+    w.dyn_status = status
+    row += 2
+    ws.write_string(row, 0, "Paper, for comparison: 9.2 s at 140 kW with its (unpublished) Figure 6 motor.",
+                    b.f_name)
+    row += 2
+    row = _simulated_with(w, row, stale_row)
+    row = _fig9(w, dyn, row + 2)
+    _trace(w, dyn)
+
+
+def _simulated_with(w, row, stale_row):
+    """Inputs the run used (Python constants) beside their live values; the stale flag."""
+    b, ws, si, items = w.b, w.ws_dyn, w.si, w.inputs.items
+    ws.write_string(row, 0, "Inputs the simulation was computed with", b.f_subtitle)
+    row += 1
+    for col, h in enumerate(["Input", "Simulated with (SI)", "SI unit", "Now (live)", "Changed?"]):
+        ws.write_string(row, col, h, b.f_header)
+    row += 1
+    first = row
+    for name in DYNAMIC_INPUTS:
+        item = items[name]
+        ws.write_string(row, 0, item.field.key, b.f_text)
+        sim = xl_rowcol_to_cell(row, 1)
+        if isinstance(item.si, str):
+            ws.write_string(row, 1, item.si, b.f_python)
+            b.formula(ws, row, 3, f"={name}", item.si, b.f_formula_gen)
+            b.formula(ws, row, 4, f"={name}<>{sim}", False, b.f_formula_gen)
+        else:
+            ws.write_number(row, 1, float(item.si), b.f_python)
+            b.formula(ws, row, 3, f"={name}", float(item.si), b.f_formula_gen)
+            b.formula(ws, row, 4, f"=IF(ISNUMBER({name}),ABS({name}-{sim})>1E-12*ABS({sim}),TRUE)", False,
+                      b.f_formula_gen)
+        ws.write_string(row, 2, item.si_unit, b.f_text)
+        row += 1
+    # the motor table: copies of the SI columns
+    m_first, m_last = w.motor_rows
+    n = m_last - m_first + 1
+    for label, name, values in (("motor.curve speeds", "motor_speed", w.inputs.motor.speed),
+                                ("motor.curve torques", "motor_torque", w.inputs.motor.torque),
+                                ("motor.curve efficiencies", "motor_efficiency", w.inputs.motor.efficiency)):
+        ws.write_string(row, 0, f"{label} (table, {n} rows; copy at the right)", b.f_text)
+        col0 = 7 + ("motor_speed", "motor_torque", "motor_efficiency").index(name)
+        ws.write_string(first - 1, col0, f"{name} simulated", b.f_header)
+        for i, v in enumerate(values):
+            ws.write_number(first + i, col0, float(v), b.f_python)
+        ref = f"{xl_rowcol_to_cell(first, col0)}:{xl_rowcol_to_cell(first + n - 1, col0)}"
+        b.formula(ws, row, 4, f"=SUMPRODUCT(ABS({name}-{ref}))>1E-12*SUMPRODUCT(ABS({ref}))", False,
+                  b.f_formula_gen)
+        row += 1
+    last = row - 1
+    ws.conditional_format(first, 4, last, 4, {"type": "cell", "criteria": "==", "value": "TRUE", "format": b.f_bad})
+    b.formula(ws, stale_row, 1, f"=OR({xl_rowcol_to_cell(first, 4)}:{xl_rowcol_to_cell(last, 4)})", False,
+              b.f_check)
+    b.define("dynamic_results_stale", SHEET_DYN, stale_row, 1)
+    ws.conditional_format(stale_row, 1, stale_row, 1, {"type": "cell", "criteria": "==", "value": "TRUE",
+                                                       "format": b.f_bad})
+    ws.conditional_format(stale_row, 1, stale_row, 1, {"type": "cell", "criteria": "==", "value": "FALSE",
+                                                       "format": b.f_ok})
+    b.formula(ws, stale_row, 5, '=IF(dynamic_results_stale,"Inputs changed: rerun evbook build --from this '
+              'file","Up to date with the inputs")', "Up to date with the inputs", b.f_name)
+    return row
+
+
+def _fig9(w, dyn, row):
+    b, ws = w.b, w.ws_dyn
+    ws.write_string(row, 0, "Figure 9: 0-60 mph time vs battery mass (Python, studies.fig9)", b.f_subtitle)
+    row += 1
+    for col, h in enumerate(["Battery mass W_b [kg]", "0-60 mph time [s]", "", "Battery mass [lb]"]):
+        ws.write_string(row, col, h, b.f_header)
+    row += 1
+    first = row
+    for m, t in zip(dyn.fig9_mass, dyn.fig9_time):
+        ws.write_number(row, 0, float(m), b.f_python)
+        if math.isfinite(t):
+            ws.write_number(row, 1, float(t), b.f_python)
+        else:
+            ws.write_string(row, 1, "not reached", b.f_python)
+        ws.write_number(row, 3, float(m) / model.KG_PER_LB, b.f_python)
+        row += 1
+    last = row - 1
+    chart = b.wb.add_chart({"type": "scatter", "subtype": "straight_with_markers"})
+    chart.add_series({"name": "0-60 mph time", "categories": [SHEET_DYN, first, 0, last, 0],
+                      "values": [SHEET_DYN, first, 1, last, 1], "marker": {"type": "circle", "size": 4}})
+    chart.set_title({"name": "Fig. 9: Impact of battery mass on 0-60 mph time"})
+    chart.set_x_axis({"name": "Battery mass W_b [kg]"})
+    chart.set_y_axis({"name": "0-60 mph time [s]"})
+    chart.set_legend({"none": True})
+    chart.set_size({"width": 620, "height": 380})
+    ws.insert_chart(first - 2, 5, chart)
+    return row
+
+
+TRACE_COLUMNS = (
+    # (header, unit, trace field, scale)
+    ("Time", "s", "time", 1.0),
+    ("Speed", "m/s", "speed", 1.0),
+    ("Speed", "mph", "speed", 1 / model.MPS_PER_MPH),
+    ("Acceleration", "m/s^2", "acceleration", 1.0),
+    ("Distance", "m", "distance", 1.0),
+    ("Motor speed", "rpm", "motor_speed", 30 / math.pi),
+    ("Motor torque", "N*m", "motor_torque", 1.0),
+    ("Tractive force F_x", "N", "tractive_force", 1.0),
+    ("Traction limit F_xmax (eq. 23)", "N", "traction_limit", 1.0),
+    ("Motor power", "kW", "motor_power", 1e-3),
+    ("Battery power", "kW", "battery_power", 1e-3),
+    ("Battery current", "A", "battery_current", 1.0),
+    ("Traction limited?", "-", "traction_limited", None),
+)
+
+
+def _trace(w, dyn):
+    b, ws, tr = w.b, w.ws_trace, dyn.trace
+    ws.set_column(0, len(TRACE_COLUMNS) - 1, 13)
+    ws.write_string(3, 0, f"Full-throttle run from rest, sampled every {TRACE_DT} s (Python-computed, "
+                    "eqs. 17-23).", b.f_name)
+    row = 5
+    for col, (h, unit, _, _) in enumerate(TRACE_COLUMNS):
+        ws.write_string(row, col, f"{h} [{unit}]", b.f_header)
+    ws.freeze_panes(row + 1, 1)
+    row += 1
+    first = row
+    data = [getattr(tr, f) for _, _, f, _ in TRACE_COLUMNS]
+    for i in range(len(tr.time)):
+        for col, ((_, _, _, scale), arr) in enumerate(zip(TRACE_COLUMNS, data)):
+            if scale is None:
+                ws.write_boolean(row, col, bool(arr[i]), b.f_python)
+            else:
+                ws.write_number(row, col, float(arr[i]) * scale, b.f_python)
+        row += 1
+    last = row - 1
+    chart = b.wb.add_chart({"type": "scatter", "subtype": "straight"})
+    chart.add_series({"name": "Speed [mph]", "categories": [SHEET_TRACE, first, 0, last, 0],
+                      "values": [SHEET_TRACE, first, 2, last, 2]})
+    chart.add_series({"name": "Acceleration [m/s^2]", "categories": [SHEET_TRACE, first, 0, last, 0],
+                      "values": [SHEET_TRACE, first, 3, last, 3], "y2_axis": True})
+    chart.set_title({"name": "Fig. 8: Maximum vehicle acceleration"})
+    chart.set_x_axis({"name": "Time [s]", "min": 0})
+    chart.set_y_axis({"name": "Speed [mph]", "min": 0})
+    chart.set_y2_axis({"name": "Acceleration [m/s^2]", "min": 0})
+    chart.set_legend({"position": "bottom"})
+    chart.set_size({"width": 720, "height": 420})
+    ws.insert_chart(3, len(TRACE_COLUMNS) + 1, chart)
