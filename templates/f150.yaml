@@ -55,9 +55,9 @@ motor:
 studies:                        # sweeps behind the paper's figures
   fig2:                         # minimum battery mass vs specific energy, at requirements.range_speed
     ranges: [50 mi, 100 mi, 150 mi, 200 mi]
-    battery_mass_min: 200 lb
+    battery_mass_min: 500 lb
     battery_mass_max: 4000 lb
-    points: 39
+    points: 36
   fig3:                         # motor power vs maximum cruise speed
     speed_min: 20 mph
     speed_max: 100 mph

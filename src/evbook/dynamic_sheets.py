@@ -303,6 +303,7 @@ def _trace(w, dyn):
     row = 5
     for col, (h, unit, _, _) in enumerate(TRACE_COLUMNS):
         ws.write_string(row, col, f"{h} [{unit}]", b.f_header)
+    ws.set_row(row, 30)
     ws.freeze_panes(row + 1, 1)
     row += 1
     first = row
@@ -310,7 +311,7 @@ def _trace(w, dyn):
     for i in range(len(tr.time)):
         for col, ((_, _, _, scale), arr) in enumerate(zip(TRACE_COLUMNS, data)):
             if scale is None:
-                ws.write_boolean(row, col, bool(arr[i]), b.f_python)
+                ws.write_boolean(row, col, bool(arr[i]), b.f_python_gen)
             else:
                 ws.write_number(row, col, float(arr[i]) * scale, b.f_python)
         row += 1

@@ -153,8 +153,8 @@ STUDY_FIELDS += (
 )
 
 STUDY_DEFAULTS = {
-    "fig2": {"ranges": ["50 mi", "100 mi", "150 mi", "200 mi"], "battery_mass_min": "200 lb",
-             "battery_mass_max": "4000 lb", "points": 39},
+    "fig2": {"ranges": ["50 mi", "100 mi", "150 mi", "200 mi"], "battery_mass_min": "500 lb",
+             "battery_mass_max": "4000 lb", "points": 36},
     "fig3": {"speed_min": "20 mph", "speed_max": "100 mph", "points": 17},
     "fig4": {"battery_mass_min": "500 lb", "battery_mass_max": "1500 lb", "points": 11},
     "fig9": {"battery_mass_min": "250 lb", "battery_mass_max": "2500 lb", "points": 51},

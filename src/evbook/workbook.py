@@ -82,6 +82,8 @@ class Book:
         self.f_output = f({"num_format": "#,##0.00", "bold": True})
         self.f_python = f({"bg_color": c["python_fill"], "font_color": c["python_font"],
                            "num_format": "#,##0.0000"})
+        self.f_python_gen = f({"bg_color": c["python_fill"], "font_color": c["python_font"],
+                               "num_format": "General"})
         self.f_layout = f({"font_color": "#7F7F7F", "num_format": "0.0000"})
         self.f_check = f({"bold": True, "align": "center"})
         self.f_ok = f({"bg_color": c["check_ok"], "font_color": "#006100"})
@@ -112,7 +114,10 @@ class Book:
         self.formula_count += 1
 
     def master_banner(self, ws, title: str, checks_value: bool):
-        """Title row and the master check, at the top of every sheet."""
+        """Title row and the master check, at the top of every sheet; landscape, one page wide."""
+        ws.set_landscape()
+        ws.set_paper(9)                # A4
+        ws.fit_to_pages(1, 0)
         ws.write_string(0, 0, title, self.f_title)
         ws.write_string(1, 0, "Master check (all model checks):", self.f_name)
         self.formula(ws, 1, 1, "=checks_master", checks_value, self.f_check)
@@ -384,8 +389,8 @@ class Writer:
         ws.set_column("A:A", 34)
         ws.set_column("B:B", 14)
         ws.set_column("C:C", 8)
-        ws.set_column("D:D", 44)
-        ws.set_column("E:E", 30)
+        ws.set_column("D:D", 72)
+        ws.set_column("E:E", 14)
         ws.set_column("F:F", 8)
         ws.set_column("G:G", 13)
         ws.set_column("H:H", 8)
@@ -564,6 +569,7 @@ class Writer:
         ws.write_string(row + 1, 0, note, b.f_name)
         for col, h in enumerate(headers):
             ws.write_string(row + 2, col, h, b.f_header)
+        ws.set_row(row + 2, 45)
         return row + 3
 
     def _fig2(self, row):
@@ -765,6 +771,7 @@ class Writer:
         if self.inputs.notes:
             ws.write_string(row, 0, "Notes", b.f_subtitle)
             ws.write_string(row, 1, self.inputs.notes, b.f_wrap)
+            ws.set_row(row, 15 * (1 + len(self.inputs.notes) // 95))
             row += 1
         ws.write_string(row, 0, "Built from", b.f_subtitle)
         ws.write_string(row, 1, f"{self.inputs.source or '-'} by evbook {__version__}", b.f_text)
@@ -773,6 +780,7 @@ class Writer:
         ws.write_string(row, 1, "First-principle models of 'Requirement Development for Electrical Vehicles Using "
                         "Simulation Tools': steady state (eqs. 1-16) as live formulas; dynamic 0-60 mph "
                         "(eqs. 17-23) computed in Python at build time.", b.f_wrap)
+        ws.set_row(row, 30)
         row += 2
         ws.write_string(row, 0, "Sheets", b.f_subtitle)
         row += 1
@@ -822,6 +830,7 @@ class Writer:
         ):
             ws.write_string(row, 0, "", b.f_text)
             ws.write_string(row, 1, line, b.f_wrap)
+            ws.set_row(row, 15 * (1 + len(line) // 95))
             row += 1
 
     def write_banners(self):
