@@ -1,6 +1,7 @@
 """Benchmark: whole-process time of `evbook build templates/f150.yaml`.
 
-Goal (issue 2): <= 1.0 s on the project's 2-core machine, imports included.
+Goals: <= 1.0 s for the steady-state workbook (issue 2) and <= 1.5 s with the
+dynamic sheets (issue 3), on the project's 2-core machine, imports included.
 Prints figures; asserts nothing (timings belong in benchmarks, not tests).
 
     python benchmarks/bench_build.py [--runs 10]
@@ -27,19 +28,26 @@ def main():
     args = ap.parse_args()
     exe = shutil.which("evbook")
     cmd = [exe] if exe else [sys.executable, "-m", "evbook.cli"]
+    import yaml
+
     with tempfile.TemporaryDirectory() as tmp:
-        out = Path(tmp) / "f150.xlsx"
-        times = []
-        for _ in range(args.runs + 1):
-            t0 = time.perf_counter()
-            subprocess.run(cmd + ["build", str(ROOT / "templates" / "f150.yaml"), "-o", str(out)],
-                           check=True, stdout=subprocess.DEVNULL)
-            times.append(time.perf_counter() - t0)
-        times = times[1:]          # the first run warms the file cache
-        size = out.stat().st_size
-    print(f"evbook build templates/f150.yaml, whole process, {args.runs} runs on {os.cpu_count()} cores:")
-    print(f"  median {statistics.median(times):.3f} s   min {min(times):.3f} s   max {max(times):.3f} s"
-          f"   (goal <= 1.0 s; workbook {size / 1024:.0f} KiB)")
+        steady = Path(tmp) / "f150_steady.yaml"
+        data = yaml.safe_load((ROOT / "templates" / "f150.yaml").read_text())
+        data.pop("motor")
+        steady.write_text(yaml.safe_dump(data, sort_keys=False))
+        cases = [("templates/f150.yaml (steady state + dynamic sheets)", ROOT / "templates" / "f150.yaml", 1.5),
+                 ("the template without its motor (steady state only)", steady, 1.0)]
+        print(f"evbook build, whole process (imports included), {args.runs} runs on {os.cpu_count()} cores:")
+        for label, src, goal in cases:
+            out = Path(tmp) / "book.xlsx"
+            times = []
+            for _ in range(args.runs + 1):
+                t0 = time.perf_counter()
+                subprocess.run(cmd + ["build", str(src), "-o", str(out)], check=True, stdout=subprocess.DEVNULL)
+                times.append(time.perf_counter() - t0)
+            times = times[1:]          # the first run warms the file cache
+            print(f"  {label}:\n    median {statistics.median(times):.3f} s   min {min(times):.3f} s   "
+                  f"max {max(times):.3f} s   (goal <= {goal} s; workbook {out.stat().st_size / 1024:.0f} KiB)")
 
 
 if __name__ == "__main__":

@@ -50,6 +50,7 @@ BAD = [
     ("vehicle__drag_coefficient", "high", "vehicle.drag_coefficient"),
     ("vehicle__driven_axle", "middle", "vehicle.driven_axle"),
     ("requirements__average_grade", "-10 deg", "requirements.average_grade"),   # road load < 0
+    ("vehicle__cg_height", "4 m", "vehicle.cg_height"),    # rear drive: L = 3.2 m < mu h = 3.8 m
 ]
 
 

@@ -464,6 +464,12 @@ def from_data(data, lines=None, source=None) -> Inputs:
                 continue
             inputs.items[f.name] = _item(f, block[key], lines.get(f.path), err)
 
+    si = inputs.si
+    if si["vehicle_driven_axle"] == "rear" and not (
+            si["vehicle_wheelbase"] > si["environment_road_friction_coefficient"] * si["vehicle_cg_height"]):
+        raise err(("vehicle", "cg_height"),
+                  "rear-wheel drive needs wheelbase > road_friction_coefficient * cg_height: otherwise the "
+                  "front wheels lift before the rear tyres slip and eq. 23 does not apply")
     if data.get("motor") is not None:
         inputs.motor = _load_motor(data["motor"], lines, err)
     _load_studies(data.get("studies"), inputs, lines, err)
