@@ -35,6 +35,8 @@ requirements:
   average_grade: 0 deg          # theta*: average slope of the trip
   cruise_speed: 80 mph
   zero_to_sixty: 10 s
+  grade_speed: 55 mph           # gradeability (beyond the paper): hold this grade at this speed
+  grade: 6 %
 motor:
   description: >-
     Representative AC induction motor (an assumption: the paper's Figure 6 data

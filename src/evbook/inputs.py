@@ -42,6 +42,8 @@ class Field:
     upper_open: bool = False
     choices: tuple = ()
     required: bool = True
+    #: value used when an optional key is absent (as it would be written in YAML)
+    default: object = None
     #: Python/display name of the SI unit for numbers
     si_unit: str = "-"
 
@@ -119,6 +121,12 @@ FIELDS: tuple[Field, ...] = (
           "Highest speed the vehicle must hold indefinitely (rated power)", **POS),
     Field(("requirements", "zero_to_sixty"), "0-60 mph time", "t_60", "time", f"{P} Sec. III: 10 s",
           "Longest acceptable full-throttle 0-60 mph time", **POS),
+    Field(("requirements", "grade_speed"), "Speed for the gradeability requirement", "V_g", "speed",
+          "Beyond the paper", "Speed at which the vehicle must hold requirements.grade", required=False,
+          default="55 mph", **POS),
+    Field(("requirements", "grade"), "Grade to hold at the gradeability speed", "theta_g", "angle",
+          "Beyond the paper", "Steepest grade the vehicle must hold at requirements.grade_speed (angle or %)",
+          required=False, default="6 %", **GRADE),
 )
 
 #: Default values of the studies section (sweeps behind the paper's figures).
@@ -461,6 +469,9 @@ def from_data(data, lines=None, source=None) -> Inputs:
             if key not in block or block[key] is None:
                 if f.required:
                     raise err(f.path, "missing required key")
+                if f.default is None:
+                    continue
+                inputs.items[f.name] = _item(f, f.default, None, err)
                 continue
             inputs.items[f.name] = _item(f, block[key], lines.get(f.path), err)
 
