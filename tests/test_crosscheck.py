@@ -19,6 +19,7 @@ from _lo import require_libreoffice
 from evbook import inputs as inputs_mod
 from evbook import model
 from evbook.build import build_workbook
+from evbook.dynamic_sheets import DYNAMIC_INPUTS
 from evbook.engines import (FormulasModel, cached_values, compare, defined_names, is_error,
                             recalculate_formulas, recalculate_libreoffice)
 from vehicles import VEHICLES, variant, write_yaml
@@ -110,7 +111,10 @@ def test_edit_inputs_and_recalculate_with_libreoffice(built_books, tmp_path):
         edited = inputs_mod.load(write_yaml(tmp_path / f"edited_{i}.yaml", variant(**{key: text})))
         results = model.steady_state(edited.si)
         edited_books.append(book)
-        expectations.append(_expected_named(src, results, _result_names(results)))
+        expected = _expected_named(src, results, _result_names(results))
+        # the live staleness flag: TRUE exactly when a 0-60 input was edited
+        expected[dn["dynamic_results_stale"]] = name in DYNAMIC_INPUTS
+        expectations.append(expected)
     recalculated = recalculate_libreoffice(edited_books, outdir=tmp_path / "lo")
     for book, expected, edit in zip(edited_books, expectations, EDITS):
         _assert_agree(expected, recalculated[book], f"{edit[0]} -> {edit[1]}")
