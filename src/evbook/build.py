@@ -47,17 +47,75 @@ class BuildReport:
 
 
 def default_output(input_file: Path) -> Path:
-    """``output/<stem>.xlsx`` beside the current directory."""
+    """``output/<stem>.xlsx`` under the current directory."""
     return Path("output") / f"{Path(input_file).stem}.xlsx"
 
 
-def build_workbook(input_file, output=None) -> BuildReport:
-    """Load ``input_file``, compute the models, write the workbook atomically."""
+class OverwriteRefused(EvbookError):
+    """The output exists and holds other inputs (an engineer may have edited it)."""
+
+    exit_code = 3
+
+
+def backup_path(out: Path) -> Path:
+    """``book.backup.xlsx`` beside ``book.xlsx`` (``book.backup-2.xlsx``, ... if taken)."""
+    candidate = out.with_name(f"{out.stem}.backup{out.suffix}")
+    k = 2
+    while candidate.exists():
+        candidate = out.with_name(f"{out.stem}.backup-{k}{out.suffix}")
+        k += 1
+    return candidate
+
+
+def guard_existing(out: Path, inp, force: bool):
+    """Refuse to replace a workbook whose inputs differ, unless ``force``.
+
+    Returns the backup path written with ``force`` (or None). An existing file
+    that is not a readable evbook workbook is never replaced without ``force``.
+    """
+    import shutil
+
+    from .readback import input_differences, read_inputs
+
+    if not out.exists():
+        return None
+    try:
+        old = read_inputs(out)
+        differences = input_differences(old, inp)
+        reason = ("its inputs differ from this build's: " + ", ".join(differences[:8])
+                  + (f" and {len(differences) - 8} more" if len(differences) > 8 else "")) if differences else None
+    except EvbookError as exc:
+        reason = f"it cannot be read back as an evbook workbook ({str(exc).splitlines()[0]})"
+    if reason is None:
+        return None                        # same inputs: rebuilding it is safe
+    if not force:
+        raise OverwriteRefused(f"{out} exists and {reason}; not replaced (use --force to replace it, keeping a "
+                               f"backup, or -o for another file)")
+    backup = backup_path(out)
+    shutil.copy2(out, backup)
+    return backup
+
+
+def build_workbook(input_file=None, output=None, *, from_book=None, force=False) -> BuildReport:
+    """Load the inputs (a YAML file, or an edited workbook), compute the models, write the workbook.
+
+    The workbook is written to a temporary file in the target folder and renamed
+    into place. An existing workbook with other inputs is refused unless
+    ``force`` (then kept as a backup beside it).
+    """
     from .workbook import render, write_atomic
 
-    input_file = Path(input_file)
-    inp = inputs_mod.load(input_file)
-    out = Path(output) if output is not None else default_output(input_file)
+    if (input_file is None) == (from_book is None):
+        raise EvbookError("give either an input file or --from BOOK.xlsx")
+    if from_book is not None:
+        from .readback import read_inputs
+
+        source = Path(from_book)
+        inp = read_inputs(source)
+    else:
+        source = Path(input_file)
+        inp = inputs_mod.load(source)
+    out = Path(output) if output is not None else default_output(source)
     if out.suffix.lower() != ".xlsx":
         raise EvbookError(f"output {out}: the workbook must end in .xlsx")
     results = model.steady_state(inp.si)
@@ -75,11 +133,14 @@ def build_workbook(input_file, output=None) -> BuildReport:
         except ValueError as exc:      # contradictory inputs the loader cannot see alone
             raise InputError("vehicle", str(exc), source=inp.source) from None
     data, book = render(inp, results, dynamic)
+    backup = guard_existing(out, inp, force)
     try:
         write_atomic(data, out)
     except OSError as exc:
         raise EvbookError(f"cannot write {out}: {exc.strerror or exc}") from None
     warnings = []
+    if backup is not None:
+        warnings.append(f"replaced {out}, whose inputs differed; the old file is kept as {backup}")
     if not results["range_feasible"]:
         warnings.append(f"requirements.range: {results['range_required_battery_mass']}; no battery mass reaches it")
     if dynamic is not None and not dynamic.run.reached:

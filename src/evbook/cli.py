@@ -27,20 +27,69 @@ def main():
 
 
 @main.command()
-@click.argument("input_file", type=click.Path(dir_okay=False, path_type=Path))
+@click.argument("input_file", required=False, type=click.Path(dir_okay=False, path_type=Path))
+@click.option("--from", "from_book", type=click.Path(dir_okay=False, path_type=Path), default=None,
+              help="Rebuild from the inputs as they stand in this (edited) workbook instead of a YAML file.")
 @click.option("-o", "--output", type=click.Path(dir_okay=False, path_type=Path), default=None,
               help="Workbook to write (default: output/<input name>.xlsx).")
-def build(input_file: Path, output: Path | None):
-    """Build the requirements workbook from a vehicle file (YAML)."""
+@click.option("--force", is_flag=True,
+              help="Replace an existing workbook whose inputs differ, keeping it as <name>.backup.xlsx.")
+def build(input_file: Path | None, from_book: Path | None, output: Path | None, force: bool):
+    """Build the requirements workbook from a vehicle file (YAML) or an edited workbook."""
     from .build import build_workbook
 
     try:
-        report = build_workbook(input_file, output)
+        report = build_workbook(input_file, output, from_book=from_book, force=force)
     except EvbookError as exc:
         _fail(exc)
     for line in report.warnings:
         click.echo(f"evbook: warning: {line}", err=True)
     click.echo(report.summary())
+
+
+@main.command()
+@click.argument("book", type=click.Path(dir_okay=False, path_type=Path))
+@click.option("--engine", type=click.Choice(["formulas", "libreoffice"]), default="formulas", show_default=True,
+              help="Independent engine that recalculates every formula.")
+@click.option("--rtol", type=float, default=1e-9, show_default=True, help="Relative tolerance of the comparisons.")
+def check(book: Path, engine: str, rtol: float):
+    """Recalculate a workbook and compare it with its cached values and the Python model.
+
+    Exit 0 when all agree, 1 when something disagrees, 2 when the file cannot be read.
+    """
+    from .check import check_workbook
+
+    try:
+        report = check_workbook(book, engine=engine, rtol=rtol)
+    except EvbookError as exc:
+        _fail(exc)
+    click.echo(report.text())
+    sys.exit(0 if report.ok else 1)
+
+
+@main.command()
+@click.argument("book", type=click.Path(dir_okay=False, path_type=Path))
+@click.option("-o", "--output", type=click.Path(dir_okay=False, path_type=Path), default=None,
+              help="Input file to write (default: print to standard output).")
+@click.option("--force", is_flag=True, help="Replace an existing output file.")
+def export(book: Path, output: Path | None, force: bool):
+    """Write the inputs of a workbook, as they now stand, as an input file (YAML)."""
+    from .export import to_yaml
+    from .readback import read_inputs
+    from .workbook import write_atomic
+
+    try:
+        inp = read_inputs(book)
+        text = to_yaml(inp, header=f"Exported by evbook {__version__} from {book.name}")
+        if output is None:
+            click.echo(text, nl=False)
+            return
+        if output.exists() and not force:
+            raise EvbookError(f"{output} exists; not replaced (use --force)")
+        write_atomic(text.encode("utf-8"), output)
+    except EvbookError as exc:
+        _fail(exc)
+    click.echo(f"wrote {output}")
 
 
 if __name__ == "__main__":  # pragma: no cover

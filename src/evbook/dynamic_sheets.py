@@ -71,6 +71,7 @@ def write_motor_inputs(w, row: int) -> int:
     row += 1
     if motor.description:
         ws.write_string(row, 0, motor.description, b.f_wrap)
+        b.define("motor_description", "Inputs", row, 0)
         ws.set_row(row, 45)
         row += 1
     heads = ["Row", "", f"Speed [{motor.speed_unit}]", f"Max torque [{motor.torque_unit}]", "Speed SI [rad/s]",
@@ -81,6 +82,8 @@ def write_motor_inputs(w, row: int) -> int:
     ws.write_string(row, 0, "units (as given)", b.f_name)
     ws.write_string(row, 2, motor.speed_unit, b.f_text)
     ws.write_string(row, 3, motor.torque_unit, b.f_text)
+    b.define("motor_speed_unit", "Inputs", row, 2)
+    b.define("motor_torque_unit", "Inputs", row, 3)
     ws.write_string(row, 6, "-", b.f_text)
     row += 1
     first = row

@@ -404,6 +404,7 @@ class FormulasModel:
     """
 
     def __init__(self, path, circular=False):
+        os.environ.setdefault("TQDM_DISABLE", "1")   # formulas draws a tqdm progress bar on stderr
         import formulas
         from formulas.errors import FormulaError
 

@@ -50,3 +50,9 @@ class SimulationError(EvbookError):
     """The dynamic model's integrator failed."""
 
     exit_code = 1
+
+
+class UnreadableWorkbook(EvbookError):
+    """A file is not a readable evbook workbook (missing, not xlsx, corrupted, foreign)."""
+
+    exit_code = 2

@@ -256,7 +256,7 @@ class MotorCurve:
     torque_factor: float
     rows: tuple                      # ((speed, torque, efficiency), ...) as typed
     description: str | None = None
-    line: int | None = None
+    line: object = field(default=None, compare=False)
 
     @property
     def speed(self):

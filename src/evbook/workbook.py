@@ -766,11 +766,13 @@ class Writer:
         ws.set_column("A:A", 26)
         ws.set_column("B:B", 100)
         ws.write_string(3, 0, "Vehicle", b.f_subtitle)
-        ws.write_string(3, 1, self.inputs.name, b.f_text)
+        ws.write_string(3, 1, self.inputs.name, b.f_input_text)
+        b.define("evbook_name", SHEET_KEY, 3, 1)
         row = 4
         if self.inputs.notes:
             ws.write_string(row, 0, "Notes", b.f_subtitle)
             ws.write_string(row, 1, self.inputs.notes, b.f_wrap)
+            b.define("evbook_notes", SHEET_KEY, row, 1)
             ws.set_row(row, 15 * (1 + len(self.inputs.notes) // 95))
             row += 1
         ws.write_string(row, 0, "Built from", b.f_subtitle)
@@ -898,8 +900,20 @@ def write_atomic(data: bytes, path: Path):
             os.umask(umask)
             mode = 0o666 & ~umask
         os.chmod(tmp, mode)
+        # Test hook: EVBOOK_TEST_WRITE_DELAY=<seconds> writes in 8 chunks with a pause
+        # between them, so that a test can kill the process mid-write.
+        delay = float(os.environ.get("EVBOOK_TEST_WRITE_DELAY", "0") or 0)
         with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
+            if delay > 0:
+                import time
+
+                step = max(1, len(data) // 8)
+                for i in range(0, len(data), step):
+                    fh.write(data[i:i + step])
+                    fh.flush()
+                    time.sleep(delay)
+            else:
+                fh.write(data)
             fh.flush()
             os.fsync(fh.fileno())
         os.replace(tmp, path)

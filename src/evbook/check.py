@@ -1,0 +1,276 @@
+"""``evbook check``: is a workbook still what evbook would build from its inputs?
+
+1. Read the inputs back by their defined names (an invalid input cell is a
+   finding, named by cell and YAML key).
+2. Rerun the Python model on them and render the workbook evbook would build,
+   in memory: its formula cells, defined names and cached (Python) values are
+   the reference.
+3. Recalculate every formula of the file with an independent engine
+   (``formulas`` in-process, or LibreOffice headless) and compare the engine
+   with the file's cached values and with the Python reference.
+
+Also reported: a formula cell overwritten with a constant, a missing or
+broken defined name, a cell that evaluates to an error, and dynamic
+(Python-computed) results that are stale because inputs changed since the
+simulation.
+"""
+
+from __future__ import annotations
+
+import io
+import re
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from . import engines, model
+from .errors import EvbookError, InputError
+from .readback import name_ref, open_workbook, read_inputs
+
+
+@dataclass
+class Finding:
+    """One disagreement: what kind, where (name and/or sheet!cell), the values."""
+
+    kind: str
+    where: str
+    message: str
+
+    def __str__(self):
+        return f"{self.kind}: {self.where}: {self.message}"
+
+
+@dataclass
+class CheckReport:
+    path: Path
+    engine: str
+    rtol: float
+    findings: list = field(default_factory=list)
+    formulas: int = 0
+    uncached: int = 0
+    stale: list = field(default_factory=list)
+
+    @property
+    def ok(self) -> bool:
+        return not self.findings
+
+    def text(self) -> str:
+        lines = []
+        if self.ok:
+            lines.append(f"{self.path}: OK: {self.formulas} formulas recomputed with {self.engine} agree with the "
+                         f"cached values and the Python model (rtol {self.rtol:g})")
+        else:
+            lines.append(f"{self.path}: {len(self.findings)} problem(s) (engine {self.engine}, rtol {self.rtol:g}):")
+            lines += [f"  {f}" for f in self.findings]
+        if self.uncached:
+            lines.append(f"  note: {self.uncached} formula cells carry no cached value (saved without "
+                         "recalculation); compared with the Python model only")
+        return "\n".join(lines)
+
+
+def _fmt(v):
+    return repr(v) if not isinstance(v, float) else f"{v:.12g}"
+
+
+def _reference(inputs):
+    """The workbook evbook would build from ``inputs``: (openpyxl formula book, cached values, dynamic)."""
+    import openpyxl
+
+    from .workbook import render
+
+    dynamic = None
+    if inputs.motor is not None:
+        from .dynamic_sheets import compute
+
+        dynamic = compute(inputs)
+    data, book = render(inputs, model.steady_state(inputs.si), dynamic)
+    with tempfile.TemporaryDirectory() as tmp:
+        ref = Path(tmp) / "reference.xlsx"
+        ref.write_bytes(data)
+        cached = engines.cached_values(ref)
+        formulas = engines.formula_cells(ref)
+    wb = openpyxl.load_workbook(io.BytesIO(data))
+    return wb, formulas, cached, book.names
+
+
+def _names_by_cell(names: dict) -> dict:
+    """{(sheet, 'D5'): name} for single-cell names of a {name: "'Sheet'!$D$5"} map."""
+    out = {}
+    for name, ref in names.items():
+        m = re.match(r"^'(.+)'!\$([A-Z]+)\$(\d+)$", ref)
+        if m:
+            out[(m.group(1), f"{m.group(2)}{m.group(3)}")] = name
+    return out
+
+
+def _dynamic_cells(ref_formulas: dict, ref_names: dict) -> set:
+    """Formula cells whose value depends on Python-computed (dynamic) results."""
+    dyn_sheets = {"Dynamic", "Trace"}
+    dynamic_names = {n for n, r in ref_names.items() if r.startswith(("'Dynamic'", "'Trace'"))}
+    by_cell = _names_by_cell(ref_names)
+    cells = {c for c in ref_formulas if c[0] in dyn_sheets}
+    changed = True
+    while changed:
+        changed = False
+        for cell, text in ref_formulas.items():
+            if cell in cells:
+                continue
+            words = set(re.findall(r"[A-Za-z_][A-Za-z0-9_]*", text))
+            if words & dynamic_names:
+                cells.add(cell)
+                name = by_cell.get(cell)
+                if name:
+                    dynamic_names.add(name)
+                changed = True
+    return cells
+
+
+def _stale_inputs(wb, inputs) -> list:
+    """Inputs whose values differ from those the simulation was computed with."""
+    from .dynamic_sheets import DYNAMIC_INPUTS
+
+    if "Dynamic" not in wb.sheetnames or inputs is None or inputs.motor is None:
+        return []
+    ws = wb["Dynamic"]
+    keys = {inputs.items[n].field.key for n in DYNAMIC_INPUTS}
+    recorded = {}
+    header_row = None
+    for row in ws.iter_rows(min_col=1, max_col=2):
+        a, b = row[0].value, row[1].value
+        if a == "Input" and b == "Simulated with (SI)":
+            header_row = row[0].row
+            continue
+        if header_row and a in keys and b is not None:
+            recorded[a] = b
+    stale = []
+    for name in DYNAMIC_INPUTS:
+        item = inputs.items[name]
+        old = recorded.get(item.field.key)
+        new = item.si
+        if isinstance(new, str) or isinstance(old, str):
+            differs = old != new
+        else:
+            differs = old is None or abs(float(old) - float(new)) > 1e-12 * abs(float(new))
+        if differs:
+            stale.append(item.field.key)
+    # the motor table copy (columns H, I, J beside the list)
+    if header_row is not None:
+        import numpy as np
+
+        motor = inputs.motor
+        for col, label, arr in (("H", "motor.curve speeds", motor.speed), ("I", "motor.curve torques", motor.torque),
+                                ("J", "motor.curve efficiencies", motor.efficiency)):
+            values = [ws[f"{col}{header_row + 1 + i}"].value for i in range(len(arr))]
+            if any(v is None for v in values) or not np.allclose(values, arr, rtol=1e-12, atol=0):
+                stale.append(label)
+    return stale
+
+
+def check_workbook(path, engine: str = "formulas", rtol: float = 1e-9) -> CheckReport:
+    """Check a workbook; see the module docstring. Raises UnreadableWorkbook (exit 2)."""
+    path = Path(path)
+    wb = open_workbook(path)
+    report = CheckReport(path, engine, rtol)
+    add = report.findings.append
+
+    # 1. inputs
+    try:
+        inputs = read_inputs(path, wb)
+    except InputError as exc:
+        add(Finding("invalid input", exc.line or exc.where, f"{exc.where}: {exc.message}"))
+        inputs = None
+
+    # 2. reference from the Python model
+    file_formulas = engines.formula_cells(path)
+    cached = engines.cached_values(path)
+    ref_formulas, ref_cached, ref_names = {}, {}, {}
+    if inputs is not None:
+        try:
+            _, ref_formulas, ref_cached, ref_names = _reference(inputs)
+        except EvbookError as exc:
+            add(Finding("model", "inputs", str(exc)))
+    names_of = _names_by_cell(ref_names)
+
+    def where(cell):
+        name = names_of.get(cell)
+        loc = f"{cell[0]}!{cell[1]}"
+        return f"{name} ({loc})" if name else loc
+
+    # structure: defined names and formulas
+    for name in sorted(ref_names):
+        expected = ref_names[name]
+        ref = name_ref(wb, name)
+        if ref is None:
+            add(Finding("defined name", name, "missing or broken"))
+            continue
+        m = re.match(r"^'(.+)'!\$([A-Z]+)\$(\d+)(?::\$([A-Z]+)\$(\d+))?$", expected)
+        if m and (ref[0], ref[1], ref[2], ref[3]) != (m.group(1), m.group(2), int(m.group(3)),
+                                                    int(m.group(5) or m.group(3))):
+            add(Finding("defined name", name, f"points to {ref[0]}!{ref[1]}{ref[2]}, evbook puts it at {expected}"))
+    for cell in ref_formulas:
+        if cell not in file_formulas:
+            value = wb[cell[0]][cell[1]].value if cell[0] in wb.sheetnames else None
+            add(Finding("overwritten formula", where(cell),
+                        f"holds the constant {_fmt(value)} where evbook writes {ref_formulas[cell]}"))
+
+    # 3. recalculation
+    report.formulas = len(file_formulas)
+    if engine == "formulas":
+        recalculated = engines.recalculate_formulas(path)
+    elif engine == "libreoffice":
+        try:
+            recalculated = engines.recalculate_libreoffice(path)[path]
+        except engines.EngineUnavailable as exc:
+            raise EvbookError(f"--engine libreoffice: {exc}") from None
+    else:
+        raise EvbookError(f"unknown engine {engine!r} (formulas or libreoffice)")
+
+    report.stale = _stale_inputs(wb, inputs)
+    if report.stale:
+        add(Finding("stale dynamic results", "dynamic_results_stale",
+                    "inputs changed since the simulation: " + ", ".join(report.stale)
+                    + f"; rerun: evbook build --from {path.name}"))
+    skip = _dynamic_cells(ref_formulas, ref_names) if report.stale else set()
+
+    for cell in sorted(file_formulas):
+        value = recalculated.get(cell)
+        if engines.is_error(value):
+            add(Finding("error", where(cell), f"evaluates to {value}"))
+            continue
+        c = cached.get(cell)
+        if c is None:
+            report.uncached += 1
+        elif engines.compare({cell: c}, {cell: value}, rtol=rtol):
+            add(Finding("cached value", where(cell), f"cached {_fmt(c)}, {engine} gives {_fmt(value)}"))
+        if cell in ref_cached and cell not in skip and cell in ref_formulas:
+            if engines.compare({cell: ref_cached[cell]}, {cell: value}, rtol=rtol):
+                add(Finding("python", where(cell), f"Python model gives {_fmt(ref_cached[cell])}, "
+                                                   f"{engine} gives {_fmt(value)}"))
+    # Python-computed constants (dynamic results) vs a fresh simulation, when not stale
+    if inputs is not None and inputs.motor is not None and not report.stale and ref_cached:
+        _compare_python_cells(wb, path, inputs, ref_names, rtol, add)
+    return report
+
+
+def _compare_python_cells(wb, path, inputs, ref_names, rtol, add):
+    """The Python-computed summary on the Dynamic sheet vs a fresh simulation."""
+    from .dynamic_sheets import compute
+
+    dyn = compute(inputs)
+    run = dyn.run
+    expected = {
+        "zero_to_sixty_time": dyn.time_text,
+        "traction_limited_share": run.traction_limited_share * 100,
+        "peak_motor_torque": run.peak_motor_torque,
+        "peak_motor_power": run.peak_motor_power / 1000,
+        "peak_battery_power": run.peak_battery_power / 1000,
+        "peak_battery_current": run.peak_battery_current,
+    }
+    for name, value in expected.items():
+        ref = name_ref(wb, name)
+        if ref is None:
+            continue
+        actual = wb[ref[0]][f"{ref[1]}{ref[2]}"].value
+        if engines.compare({(ref[0], name): value}, {(ref[0], name): actual}, rtol=rtol):
+            add(Finding("python", f"{name} ({ref[0]}!{ref[1]}{ref[2]})",
+                        f"a fresh simulation gives {_fmt(value)}, the cell holds {_fmt(actual)}"))

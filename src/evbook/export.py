@@ -1,0 +1,61 @@
+"""Write inputs as an input file (YAML), values and units as typed.
+
+YAML -> workbook -> YAML gives back the same values and units: every
+dimensional value is written as ``"<number> <unit>"`` with the number in its
+shortest exact form (``repr``) and the unit text unchanged.
+"""
+
+from __future__ import annotations
+
+from . import inputs as inputs_mod
+
+
+def _num(x):
+    if isinstance(x, float) and x.is_integer() and abs(x) < 1e15:
+        return int(x)
+    return x
+
+
+def to_data(inp: inputs_mod.Inputs) -> dict:
+    """Nested input-file data (the shape of a parsed YAML file)."""
+    data: dict = {"name": inp.name}
+    if inp.notes:
+        data["notes"] = inp.notes
+    for item in inp.items.values():
+        f = item.field
+        node = data
+        for part in f.path[:-1]:
+            node = node.setdefault(part, {})
+        node[f.path[-1]] = item.as_text if item.unit else _num(item.value)
+    if inp.fig2_ranges:
+        data.setdefault("studies", {}).setdefault("fig2", {})["ranges"] = [it.as_text for it in inp.fig2_ranges]
+    if inp.motor is not None:
+        m = inp.motor
+        motor = {}
+        if m.description:
+            motor["description"] = m.description
+        motor["speed_unit"] = m.speed_unit
+        motor["torque_unit"] = m.torque_unit
+        motor["curve"] = [[_num(v) for v in row] for row in m.rows]
+        data["motor"] = motor
+    # sections in the template's order
+    order = ["name", "notes", "vehicle", "environment", "battery", "drivetrain", "requirements", "motor", "studies"]
+    return {k: data[k] for k in order if k in data}
+
+
+def to_yaml(inp: inputs_mod.Inputs, header: str | None = None) -> str:
+    """The inputs as YAML text."""
+    import yaml
+
+    class Dumper(yaml.SafeDumper):
+        """Writes table rows in flow style: ``- [0, 350, 0.7]``."""
+
+    def represent_list(dumper, data):
+        flow = all(not isinstance(v, (list, dict)) for v in data)
+        return dumper.represent_sequence("tag:yaml.org,2002:seq", data, flow_style=flow)
+
+    Dumper.add_representer(list, represent_list)
+    text = yaml.dump(to_data(inp), Dumper=Dumper, sort_keys=False, allow_unicode=True, width=100)
+    if header:
+        text = "".join(f"# {line}\n" for line in header.splitlines()) + text
+    return text

@@ -1,0 +1,194 @@
+"""Read the inputs back from an evbook workbook.
+
+An engineer edits the yellow cells of the Inputs sheet (value and, for a
+rebuild, unit). :func:`read_inputs` finds every input by its defined name
+(the SI cell), reads the value and unit as typed from the same row (columns C
+and D), and validates them with the same loader as a YAML file, so a bad cell
+gets the same one-line error, naming the cell and the YAML key.
+"""
+
+from __future__ import annotations
+
+import re
+import zipfile
+from pathlib import Path
+
+from . import inputs as inputs_mod
+from .errors import InputError, UnreadableWorkbook
+
+_CELL = re.compile(r"^\$?([A-Z]+)\$?(\d+)(?::\$?([A-Z]+)\$?(\d+))?$")
+
+
+def open_workbook(path, data_only=False):
+    """Open an .xlsx with openpyxl, or raise UnreadableWorkbook with one clear line.
+
+    Never save a workbook opened with ``data_only=True``: its formulas are gone.
+    """
+    import openpyxl
+
+    path = Path(path)
+    if not path.exists():
+        raise UnreadableWorkbook(f"{path}: no such file")
+    if path.is_dir():
+        raise UnreadableWorkbook(f"{path}: is a folder, not a workbook")
+    if not zipfile.is_zipfile(path):
+        raise UnreadableWorkbook(f"{path}: not an .xlsx workbook (not a zip file)")
+    try:
+        wb = openpyxl.load_workbook(path, data_only=data_only)
+    except Exception as exc:  # openpyxl raises many kinds for damaged files
+        raise UnreadableWorkbook(f"{path}: cannot read the workbook ({type(exc).__name__}: {exc})".splitlines()[0]) \
+            from None
+    if "checks_master" not in wb.defined_names or "Inputs" not in wb.sheetnames:
+        raise UnreadableWorkbook(f"{path}: not an evbook workbook (no Inputs sheet or checks_master name)")
+    return wb
+
+
+def name_ref(wb, name):
+    """``(sheet, first_col, first_row, last_row)`` of a defined name, or None if missing/broken."""
+    if name not in wb.defined_names:
+        return None
+    try:
+        dests = list(wb.defined_names[name].destinations)
+    except Exception:
+        return None
+    if len(dests) != 1:
+        return None
+    sheet, ref = dests[0]
+    m = _CELL.match(ref or "")
+    if sheet not in wb.sheetnames or not m:
+        return None
+    col, row, _, row2 = m.groups()
+    return sheet, col, int(row), int(row2 or row)
+
+
+def _fmt(value):
+    if isinstance(value, float) and value.is_integer() and abs(value) < 1e15:
+        return str(int(value))
+    return repr(value) if isinstance(value, float) else str(value)
+
+
+def read_raw(wb, source: str):
+    """The workbook's inputs as input-file data, and {key path: cell} for messages.
+
+    Returns ``(data, cells)``; ``data`` has the shape of a parsed YAML file.
+    """
+    cells: dict = {}
+    data: dict = {}
+
+    def text_of(name):
+        ref = name_ref(wb, name)
+        if ref is None:
+            return None
+        sheet, col, row, _ = ref
+        return wb[sheet][f"{col}{row}"].value
+
+    data["name"] = text_of("evbook_name")
+    cells[("name",)] = "Key!B4"
+    notes = text_of("evbook_notes")
+    if notes is not None:
+        data["notes"] = notes
+    fields = list(inputs_mod.FIELDS) + list(inputs_mod.STUDY_FIELDS)
+    for f in fields:
+        ref = name_ref(wb, f.name)
+        if ref is None:
+            if f.required and f.path[0] != "studies":
+                raise InputError(f.key, f"defined name {f.name} is missing or broken", source=source)
+            continue
+        sheet, _, row, _ = ref
+        value = wb[sheet][f"C{row}"].value
+        unit = wb[sheet][f"D{row}"].value
+        where = f"{sheet}!C{row}"
+        cells[f.path] = where
+        if value is None or (isinstance(value, str) and not value.strip()):
+            raise InputError(f.key, "the input cell is empty", line=where, source=source)
+        node = data
+        for part in f.path[:-1]:
+            node = node.setdefault(part, {})
+        if f.dimension in ("number", "count", "choice"):
+            node[f.path[-1]] = value
+        else:
+            node[f.path[-1]] = f"{_fmt(value)} {unit or ''}".strip() if not isinstance(value, bool) else value
+    ranges = []
+    k = 1
+    while (ref := name_ref(wb, f"studies_fig2_range_{k}")) is not None:
+        sheet, _, row, _ = ref
+        value, unit = wb[sheet][f"C{row}"].value, wb[sheet][f"D{row}"].value
+        cells[("studies", "fig2", "ranges", f"[{k - 1}]")] = f"{sheet}!C{row}"
+        if value is None:
+            raise InputError(f"studies.fig2.ranges[{k - 1}]", "the input cell is empty", line=f"{sheet}!C{row}",
+                             source=source)
+        ranges.append(f"{_fmt(value)} {unit or ''}".strip())
+        k += 1
+    if ranges:
+        data.setdefault("studies", {}).setdefault("fig2", {})["ranges"] = ranges
+    motor = _read_motor(wb, cells)
+    if motor is not None:
+        data["motor"] = motor
+    return data, cells
+
+
+def _read_motor(wb, cells):
+    refs = [name_ref(wb, n) for n in ("motor_speed", "motor_torque", "motor_efficiency")]
+    if all(r is None for r in refs):
+        return None
+    if any(r is None for r in refs):
+        raise InputError("motor.curve", "the defined names motor_speed, motor_torque, motor_efficiency are "
+                                        "missing or broken")
+    sheet, _, first, last = refs[0]
+    ws = wb[sheet]
+    rows = []
+    for i, row in enumerate(range(first, last + 1)):
+        rows.append([ws[f"C{row}"].value, ws[f"D{row}"].value, ws[f"G{row}"].value])
+        cells[("motor", "curve", f"[{i}]")] = f"{sheet}!C{row}:G{row}"
+    cells[("motor", "curve")] = f"{sheet}!C{first}:G{last}"
+    motor = {}
+    desc_ref = name_ref(wb, "motor_description")
+    if desc_ref is not None:
+        motor["description"] = wb[desc_ref[0]][f"{desc_ref[1]}{desc_ref[2]}"].value
+    for key in ("speed_unit", "torque_unit"):
+        ref = name_ref(wb, f"motor_{key}")
+        if ref is None:
+            raise InputError(f"motor.{key}", f"defined name motor_{key} is missing or broken")
+        motor[key] = wb[ref[0]][f"{ref[1]}{ref[2]}"].value
+        cells[("motor", key)] = f"{ref[0]}!{ref[1]}{ref[2]}"
+    motor["curve"] = rows
+    return motor
+
+
+def read_inputs(path, wb=None) -> inputs_mod.Inputs:
+    """Validated inputs of an evbook workbook, as they now stand in its cells.
+
+    Raises
+    ------
+    UnreadableWorkbook
+        The file is not a readable evbook workbook.
+    InputError
+        An input cell holds text or an invalid value (named by cell and key).
+    """
+    path = Path(path)
+    if wb is None:
+        wb = open_workbook(path)
+    data, cells = read_raw(wb, path.name)
+    return inputs_mod.from_data(data, cells, source=path.name)
+
+
+def input_differences(a: inputs_mod.Inputs, b: inputs_mod.Inputs) -> list:
+    """Keys whose values or units differ between two sets of inputs (as typed)."""
+    out = []
+    if a.name != b.name:
+        out.append("name")
+    if (a.notes or None) != (b.notes or None):
+        out.append("notes")
+    ta = {it.field.key: (it.value, it.unit) for it in a.all_items()}
+    tb = {it.field.key: (it.value, it.unit) for it in b.all_items()}
+    for key in list(ta) + [k for k in tb if k not in ta]:
+        if ta.get(key) != tb.get(key):
+            out.append(key)
+    ma, mb = a.motor, b.motor
+    if (ma is None) != (mb is None):
+        out.append("motor")
+    elif ma is not None:
+        for attr in ("speed_unit", "torque_unit", "rows", "description"):
+            if getattr(ma, attr) != getattr(mb, attr):
+                out.append(f"motor.{'curve' if attr == 'rows' else attr}")
+    return out
