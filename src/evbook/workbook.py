@@ -48,6 +48,19 @@ COLOURS = {
 }
 
 
+#: Formulas of the output names (a contract; Requirements sheet), over the SteadyState names.
+REQUIREMENT_FORMULAS = {
+    "cruise_motor_power": "=cruise_wheel_power/1000",
+    "cruise_battery_power": "=cruise_battery_draw/1000",
+    "cruise_battery_current": "=cruise_battery_draw/battery_voltage",
+    "range_trip_energy": "=trip_energy/3600000",
+    "range_max_distance": "=max_distance/1000",
+    "range_distance_bound": "=IF(ISNUMBER(distance_bound),distance_bound/1000,distance_bound)",
+    "range_required_battery_mass": "=required_battery_mass",
+    "range_required_specific_energy": "=required_specific_energy/1000000",
+}
+
+
 class WorkbookError(EvbookError):
     """The workbook could not be written."""
 
@@ -410,33 +423,33 @@ class Writer:
         range_target = ("=requirements_range/1000", r["target_range_km"], "km")
         rows = [
             ("Maximum cruise speed", cruise_target, "cruise_motor_power", "Rated motor power (eq. 4)",
-             "=cruise_wheel_power/1000", "kW", (kw_hp, "hp"), None, None, None, "no motor rating given"),
+             REQUIREMENT_FORMULAS["cruise_motor_power"], "kW", (kw_hp, "hp"), None, None, None, "no motor rating given"),
             ("Maximum cruise speed", cruise_target, "cruise_battery_power", "Rated battery power (P_m / eta)",
-             "=cruise_battery_draw/1000", "kW", (kw_hp, "hp"),
+             REQUIREMENT_FORMULAS["cruise_battery_power"], "kW", (kw_hp, "hp"),
              ("=battery_max_power/1000", "cand_battery_power"),
              ("margin_battery_power", "=req_cand_battery_power-cruise_battery_power"),
              ("status_battery_power", '=IF(req_margin_battery_power>=0,"PASS","FAIL")'),
              "battery.max_power"),
             ("Maximum cruise speed", cruise_target, "cruise_battery_current",
-             "Battery current at the pack voltage (P_b / U)", "=cruise_battery_draw/battery_voltage", "A", None,
+             "Battery current at the pack voltage (P_b / U)", REQUIREMENT_FORMULAS["cruise_battery_current"], "A", None,
              ("=battery_max_power/battery_voltage", "cand_battery_current"),
              ("margin_battery_current", "=req_cand_battery_current-cruise_battery_current"),
              ("status_battery_current", '=IF(req_margin_battery_current>=0,"PASS","FAIL")'),
              "battery.max_power / battery.voltage"),
             ("Driving range", range_target, "range_trip_energy", "Trip energy at the wheels (eqs. 6-7)",
-             "=trip_energy/3600000", "kWh", None,
+             REQUIREMENT_FORMULAS["range_trip_energy"], "kWh", None,
              ("=available_energy/3600000", "cand_energy"),
              ("margin_energy", "=req_cand_energy-range_trip_energy"),
              ("status_energy", '=IF(req_margin_energy>=0,"PASS","FAIL")'),
              "energy delivered, eq. 8"),
             ("Driving range", range_target, "range_max_distance", "Maximum distance with the battery (eq. 11)",
-             "=max_distance/1000", "km", (f"/{model.M_PER_MI / 1000!r}", "mi"),
+             REQUIREMENT_FORMULAS["range_max_distance"], "km", (f"/{model.M_PER_MI / 1000!r}", "mi"),
              ("=requirements_range/1000", "target_range_km"),
              ("margin_max_distance", "=range_max_distance-req_target_range_km"),
              ("status_max_distance", '=IF(req_margin_max_distance>=0,"PASS","FAIL")'),
              "the required range"),
             ("Driving range", range_target, "range_distance_bound", "Range bound, infinite battery (eq. 14)",
-             "=IF(ISNUMBER(distance_bound),distance_bound/1000,distance_bound)", "km",
+             REQUIREMENT_FORMULAS["range_distance_bound"], "km",
              (f"/{model.M_PER_MI / 1000!r}", "mi"),
              ("=requirements_range/1000", None),
              ("margin_distance_bound", '=IF(ISNUMBER(range_distance_bound),range_distance_bound'
@@ -444,14 +457,15 @@ class Writer:
              ("status_distance_bound", '=IF(range_feasible,"PASS","FAIL")'),
              "the required range"),
             ("Driving range", range_target, "range_required_battery_mass",
-             "Minimum battery mass at the specific energy (eq. 15)", "=required_battery_mass", "kg",
+             "Minimum battery mass at the specific energy (eq. 15)", REQUIREMENT_FORMULAS["range_required_battery_mass"], "kg",
              (f"/{model.KG_PER_LB!r}", "lb"),
              ("=battery_mass", "cand_battery_mass"),
              ("margin_battery_mass", '=IF(range_feasible,battery_mass-range_required_battery_mass,"n/a")'),
              ("status_battery_mass", '=IF(max_distance>=requirements_range,"PASS","FAIL")'),
              "battery.mass"),
             ("Driving range", range_target, "range_required_specific_energy",
-             "Minimum specific energy at the battery mass (eq. 16)", "=required_specific_energy/1000000",
+             "Minimum specific energy at the battery mass (eq. 16)",
+             REQUIREMENT_FORMULAS["range_required_specific_energy"],
              "MJ/kg", (f"*{1e6 / 3600!r}", "Wh/kg"),
              ("=battery_specific_energy/1000000", "cand_specific_energy"),
              ("margin_specific_energy", "=req_cand_specific_energy-range_required_specific_energy"),
