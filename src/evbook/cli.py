@@ -92,5 +92,28 @@ def export(book: Path, output: Path | None, force: bool):
     click.echo(f"wrote {output}")
 
 
+@main.command()
+@click.argument("old", type=click.Path(dir_okay=False, path_type=Path))
+@click.argument("new", type=click.Path(dir_okay=False, path_type=Path))
+@click.option("--rtol", type=float, default=1e-9, show_default=True,
+              help="Ignore relative changes of numbers up to this tolerance.")
+@click.option("--format", "fmt", type=click.Choice(["text", "markdown", "json"]), default="text", show_default=True,
+              help="Output format (markdown and json for CI comments and tools).")
+@click.option("--max-rows", type=int, default=None, help="Show at most this many changes (text and markdown).")
+def diff(old: Path, new: Path, rtol: float, fmt: str, max_rows: int | None):
+    """Compare the computed cells of two workbooks: defined names, then formula and Python-computed cells.
+
+    Exit 0 when nothing changed, 1 when something did, 2 on unreadable input.
+    """
+    from .diff import run_diff
+
+    try:
+        text, code = run_diff(old, new, rtol=rtol, fmt=fmt, max_rows=max_rows)
+    except EvbookError as exc:
+        _fail(exc)
+    click.echo(text, nl=not text.endswith("\n"))
+    sys.exit(code)
+
+
 if __name__ == "__main__":  # pragma: no cover
     main()
