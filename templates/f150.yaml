@@ -72,3 +72,18 @@ studies:                        # sweeps behind the paper's figures
     battery_mass_min: 250 lb
     battery_mass_max: 2500 lb
     points: 51
+  sweeps:                       # trade-off studies: any input against any output (1-D or 2-D)
+    - name: 0-60 time over battery mass and gear ratio
+      output: zero_to_sixty_time  # dynamic: Python, all design points at once
+      x: {input: battery.mass, start: 500 lb, stop: 2500 lb, points: 21}
+      y: {input: drivetrain.gear_ratio, start: 6, stop: 14, points: 17}
+    - name: Range over battery mass and specific energy
+      output: range_max_distance  # steady state: live formulas
+      x: {input: battery.mass, start: 500 lb, stop: 2500 lb, points: 11}
+      y: {input: battery.specific_energy, start: 0.2 MJ/kg, stop: 0.8 MJ/kg, points: 13}
+    - name: 0-60 time vs battery power
+      output: zero_to_sixty_time
+      x: {input: battery.max_power, start: 60 kW, stop: 200 kW, points: 29}
+  sensitivity:                  # change of key outputs for -/+10 % of each input, with tornado charts
+    step: 0.1
+    outputs: [zero_to_sixty_time, cruise_motor_power, range_max_distance]

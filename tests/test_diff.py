@@ -175,7 +175,7 @@ def test_python_cells_are_the_python_fill_outside_the_key(books):
     wb.close()
     got = {k for k, (src, _) in read_computed(path).cells.items() if src == "python"}
     assert got == expected
-    assert {s for s, _ in got} == {"Dynamic", "Trace"}
+    assert {"Dynamic", "Trace", "Requirements", "Studies", "Sensitivity"} <= {s for s, _ in got}
 
 
 def test_all_formats_parse(books):

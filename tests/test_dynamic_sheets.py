@@ -120,7 +120,8 @@ def _edit(path, name, value, row_in_table=None):
     ("vehicle_lift_coefficient", 0.3, None, True),
     ("motor_torque", 300.0, 2, True),          # a torque of the motor table
     ("requirements_range", 120.0, None, False),  # the range does not enter the 0-60 run
-    ("requirements_zero_to_sixty", 8.0, None, False),
+    ("requirements_zero_to_sixty", 8.0, None, True),   # the derived minimum battery power depends on it
+    ("vehicle_rolling_resistance_coefficient", 0.012, None, True),
 ])
 def test_staleness_flag_follows_edits(books, engine, name, value, row, stale):
     path = books[0]

@@ -96,7 +96,42 @@ def guard_existing(out: Path, inp, force: bool):
     return backup
 
 
-def build_workbook(input_file=None, output=None, *, from_book=None, force=False) -> BuildReport:
+class Progress:
+    """A progress bar on stderr for work that takes more than a second (a TTY only)."""
+
+    def __init__(self, total: int, label: str, enabled: bool | None):
+        import sys
+        import time
+
+        self.total, self.label, self.done = max(total, 1), label, 0
+        self.enabled = sys.stderr.isatty() if enabled is None else enabled
+        self.start = time.perf_counter()
+        self.shown = False
+
+    def __enter__(self):
+        return self
+
+    def __call__(self, n: int = 1):
+        import sys
+        import time
+
+        self.done += n
+        if self.enabled and (self.shown or time.perf_counter() - self.start > 1.0):
+            self.shown = True
+            frac = min(self.done / self.total, 1.0)
+            bar = "#" * int(30 * frac)
+            sys.stderr.write(f"\r{self.label} [{bar:<30}] {frac * 100:3.0f}%")
+            sys.stderr.flush()
+
+    def __exit__(self, *exc):
+        import sys
+
+        if self.shown:
+            sys.stderr.write("\n")
+        return False
+
+
+def build_workbook(input_file=None, output=None, *, from_book=None, force=False, progress=None) -> BuildReport:
     """Load the inputs (a YAML file, or an edited workbook), compute the models, write the workbook.
 
     The workbook is written to a temporary file in the target folder and renamed
@@ -132,13 +167,25 @@ def build_workbook(input_file=None, output=None, *, from_book=None, force=False)
             dynamic = compute(inp)
         except ValueError as exc:      # contradictory inputs the loader cannot see alone
             raise InputError("vehicle", str(exc), source=inp.source) from None
-    data, book = render(inp, results, dynamic)
+    derived = None
+    if dynamic is not None:
+        from .derive import derive_requirements
+
+        derived = derive_requirements(inp.si, inp.motor)
+    studies = None
+    if inp.studies is not None and (inp.studies.sweeps or inp.studies.sensitivity):
+        from .studies_sheets import compute as compute_studies
+        from .studies_sheets import work_units
+
+        with Progress(work_units(inp), "studies", progress) as tick:
+            studies = compute_studies(inp, tick)
+    data, book = render(inp, results, dynamic, derived, studies)
     backup = guard_existing(out, inp, force)
     try:
         write_atomic(data, out)
     except OSError as exc:
         raise EvbookError(f"cannot write {out}: {exc.strerror or exc}") from None
-    warnings = []
+    warnings = list(inp.warnings)
     if backup is not None:
         warnings.append(f"replaced {out}, whose inputs differed; the old file is kept as {backup}")
     if not results["range_feasible"]:

@@ -105,9 +105,11 @@ def _names_by_cell(names: dict) -> dict:
 
 def _dynamic_cells(ref_formulas: dict, ref_names: dict) -> set:
     """Formula cells whose value depends on Python-computed (dynamic) results."""
-    dyn_sheets = {"Dynamic", "Trace"}
-    dynamic_names = {n for n, r in ref_names.items() if r.startswith(("'Dynamic'", "'Trace'"))}
+    dyn_sheets = {"Dynamic", "Trace", "Studies", "Sensitivity"}
     by_cell = _names_by_cell(ref_names)
+    # names of Python-computed cells: not formulas, not on the input sheets
+    dynamic_names = {n for cell, n in by_cell.items() if cell not in ref_formulas and cell[0] not in ("Inputs", "Key")}
+    dynamic_names |= {n for n, r in ref_names.items() if r.startswith(("'Dynamic'", "'Trace'"))}
     cells = {c for c in ref_formulas if c[0] in dyn_sheets}
     changed = True
     while changed:

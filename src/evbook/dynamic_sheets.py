@@ -28,6 +28,8 @@ DYNAMIC_INPUTS = (
     "vehicle_front_weight_fraction", "vehicle_wheel_radius", "vehicle_driven_axle", "environment_air_density",
     "environment_gravity", "environment_road_friction_coefficient", "environment_grade", "battery_max_power",
     "battery_voltage", "drivetrain_gear_ratio", "studies_fig9_battery_mass_min", "studies_fig9_battery_mass_max",
+    # the derived requirements (root finding on the dynamic model) depend on these too
+    "requirements_zero_to_sixty", "requirements_cruise_speed", "requirements_grade_speed", "requirements_grade",
 )
 
 

@@ -16,6 +16,11 @@ def _num(x):
     return x
 
 
+def _fmt(x) -> str:
+    x = _num(x)
+    return repr(x) if isinstance(x, float) else str(x)
+
+
 def to_data(inp: inputs_mod.Inputs) -> dict:
     """Nested input-file data (the shape of a parsed YAML file)."""
     data: dict = {"name": inp.name}
@@ -29,6 +34,22 @@ def to_data(inp: inputs_mod.Inputs) -> dict:
         node[f.path[-1]] = item.as_text if item.unit else _num(item.value)
     if inp.fig2_ranges:
         data.setdefault("studies", {}).setdefault("fig2", {})["ranges"] = [it.as_text for it in inp.fig2_ranges]
+    specs = inp.studies
+    if specs is not None and specs.sweeps:
+        sweeps = []
+        for sw in specs.sweeps:
+            raw = {"name": sw.name, "output": sw.output}
+            for axis_name, ax in zip(("x", "y"), sw.axes):
+                start, stop = ((f"{_fmt(ax.start)} {ax.unit}", f"{_fmt(ax.stop)} {ax.unit}") if ax.unit
+                               else (_num(ax.start), _num(ax.stop)))
+                raw[axis_name] = {"input": ax.key, "start": start, "stop": stop, "points": ax.points}
+            sweeps.append(raw)
+        data.setdefault("studies", {})["sweeps"] = sweeps
+    if specs is not None and specs.sensitivity:
+        s = specs.sensitivity
+        data.setdefault("studies", {})["sensitivity"] = {
+            "step": _num(s.step), "outputs": list(s.outputs),
+            "inputs": [inp.items[n].field.key for n in s.inputs]}
     if inp.motor is not None:
         m = inp.motor
         motor = {}

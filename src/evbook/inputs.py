@@ -224,6 +224,8 @@ class Inputs:
     source: str | None = None
 
     motor: "MotorCurve | None" = None
+    studies: object = None            # evbook.studies.StudySpecs
+    warnings: list = field(default_factory=list)   # things skipped, for the build to report
 
     @property
     def si(self) -> dict:
@@ -493,8 +495,11 @@ def _load_studies(block, inputs: Inputs, lines, err):
     if not isinstance(block, dict):
         raise err(("studies",), "must be a mapping of studies (fig2, fig3, fig4)")
     for key in block:
-        if key not in STUDY_DEFAULTS:
-            raise err(("studies", key), f"unknown study{_suggest(key, STUDY_DEFAULTS)}")
+        if key not in STUDY_DEFAULTS and key not in ("sweeps", "sensitivity"):
+            raise err(("studies", key), f"unknown study{_suggest(key, [*STUDY_DEFAULTS, 'sweeps', 'sensitivity'])}")
+    from . import studies
+
+    inputs.studies = studies.load(block, inputs, lines, err)
     for study, defaults in STUDY_DEFAULTS.items():
         given = block.get(study) or {}
         if not isinstance(given, dict):

@@ -121,6 +121,18 @@ def read_raw(wb, source: str):
         k += 1
     if ranges:
         data.setdefault("studies", {}).setdefault("fig2", {})["ranges"] = ranges
+    def value_of(name):
+        ref = name_ref(wb, name)
+        if ref is None:
+            return None
+        sheet, col, row, _ = ref
+        return wb[sheet][f"C{row}"].value, wb[sheet][f"D{row}"].value
+
+    from .studies_sheets import read_definitions
+
+    extra = read_definitions(wb, value_of)
+    if extra:
+        data.setdefault("studies", {}).update(extra)
     motor = _read_motor(wb, cells)
     if motor is not None:
         data["motor"] = motor

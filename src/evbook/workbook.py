@@ -101,6 +101,7 @@ class Book:
         self.f_check = f({"bold": True, "align": "center"})
         self.f_ok = f({"bg_color": c["check_ok"], "font_color": "#006100"})
         self.f_bad = f({"bg_color": c["check_bad"], "font_color": "#9C0006"})
+        self.f_fail_box = f({"font_color": "#9C0006", "bold": True, "border": 2, "border_color": "#9C0006"})
 
     # -- names -----------------------------------------------------------------
     def define(self, name: str, sheet: str, row: int, col: int, last_row: int | None = None):
@@ -202,12 +203,14 @@ def _user_bounds_formula(cell: str, item: InputItem) -> str | None:
 class Writer:
     """Lays out the sheets of one workbook from the inputs and model results."""
 
-    def __init__(self, book: Book, inputs: Inputs, results: dict, dynamic=None):
+    def __init__(self, book: Book, inputs: Inputs, results: dict, dynamic=None, derived=None, studies=None):
         self.b = book
         self.inputs = inputs
         self.si = inputs.si
         self.r = results
         self.dynamic = dynamic
+        self.derived = derived
+        self.studies = studies
         self.checks_value = True
         wb = book.wb
         # sheet order: the key first, then by role
@@ -232,6 +235,20 @@ class Writer:
             self.extra_titles = {self.ws_dyn: "Dynamic model: full-throttle 0-60 mph (paper Section III, "
                                               "eqs. 17-23), computed in Python",
                                  self.ws_trace: "Trace of the 0-60 mph run (Python-computed)"}
+        if studies is not None and inputs.studies.sweeps:
+            from .studies_sheets import SHEET_STUDIES
+
+            self.ws_studies = wb.add_worksheet(SHEET_STUDIES)
+            self.extra_sheets.append((SHEET_STUDIES, "Trade-off sweeps of studies.sweeps: 1-D tables with charts, "
+                                                     "2-D tables with a colour scale and the requirement's contour"))
+            self.extra_titles[self.ws_studies] = "Trade-off studies (studies.sweeps)"
+        if studies is not None and inputs.studies.sensitivity:
+            from .studies_sheets import SHEET_SENS
+
+            self.ws_sens = wb.add_worksheet(SHEET_SENS)
+            self.extra_sheets.append((SHEET_SENS, "Sensitivity of key outputs to -/+ a step of each input, "
+                                                  "sorted, with tornado charts"))
+            self.extra_titles[self.ws_sens] = "Sensitivity (studies.sensitivity)"
 
     # ------------------------------------------------------------------ inputs
     def write_inputs(self):
@@ -267,6 +284,10 @@ class Writer:
             from .dynamic_sheets import write_motor_inputs
 
             row = write_motor_inputs(self, row)
+        if self.inputs.studies is not None:
+            from .studies_sheets import write_definitions
+
+            row = write_definitions(self, row)
         self.inputs_end_row = row
 
     def _input_row(self, row: int, item: InputItem):
@@ -523,6 +544,11 @@ class Writer:
         row += 1
         ws.write_string(row, 0, "The maximum cruise speed sets the rated (continuous) motor and battery power; "
                         "the 0-60 mph time sets the peak power (Dynamic sheet).", b.f_name)
+        row += 1
+        if self.derived is not None:
+            from .derived_sheet import write_derived
+
+            row = write_derived(self, row)
         self.req_end_row = row + 1
 
     def _dynamic_requirement_rows(self, kw_hp):
@@ -869,7 +895,8 @@ def _conv_value(conv: str) -> float:
     return num if op == "/" else 1.0 / num
 
 
-def render(inputs: Inputs, results: dict | None = None, dynamic=None) -> tuple[bytes, Book]:
+def render(inputs: Inputs, results: dict | None = None, dynamic=None, derived=None,
+           studies=None) -> tuple[bytes, Book]:
     """Lay out the whole workbook in memory and return its bytes.
 
     ``dynamic`` is a :class:`evbook.dynamic_sheets.DynamicResults` (or None
@@ -882,7 +909,7 @@ def render(inputs: Inputs, results: dict | None = None, dynamic=None) -> tuple[b
     wb = xlsxwriter.Workbook(buf, {"in_memory": True, "strings_to_formulas": False,
                                    "strings_to_numbers": False, "strings_to_urls": False})
     book = Book(wb)
-    w = Writer(book, inputs, results, dynamic)
+    w = Writer(book, inputs, results, dynamic, derived if dynamic is not None else None, studies)
     w.write_inputs()
     w.write_steady_state()
     w.write_requirements()
@@ -892,6 +919,13 @@ def render(inputs: Inputs, results: dict | None = None, dynamic=None) -> tuple[b
         from .dynamic_sheets import write_dynamic
 
         write_dynamic(w, dynamic)
+    if studies is not None:
+        from .studies_sheets import write_sensitivity, write_studies
+
+        if inputs.studies.sweeps:
+            write_studies(w, studies)
+        if inputs.studies.sensitivity:
+            write_sensitivity(w, studies)
     w.write_key()
     w.write_banners()
     wb.close()

@@ -1,0 +1,165 @@
+"""Derived component requirements on the Requirements sheet.
+
+From the vehicle requirements, by root finding on the dynamic model
+(:mod:`evbook.derive`, Python-computed): the minimum battery power and motor
+torque scale for the 0-60 mph target, the gear-ratio window, the top speed and
+the gradeability. Candidates, margins and PASS/FAIL are live formulas. Below,
+the motor and battery requirements as a supplier reads them: rated
+(continuous, from the maximum cruise speed; live formulas) against peak (from
+the 0-60 mph run; Python).
+"""
+
+from __future__ import annotations
+
+import math
+
+from . import model
+
+
+def _num(v):
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+
+def write_derived(w, row: int) -> int:
+    """Write the derived block from ``row`` on the Requirements sheet; return the next free row."""
+    b, ws, d, si = w.b, w.ws_req, w.derived, w.si
+    row += 1
+    ws.write_string(row, 0, "Derived from the dynamic model (Python, eqs. 17-23, root finding to 1e-5 relative)",
+                    b.f_subtitle)
+    row += 1
+    heads = ["Vehicle requirement", "Target", "Unit", "Component requirement (defined name)", "Required", "Unit",
+             "US units", "Unit", "Candidate", "Margin", "Status", "How it is limited"]
+    for col, h in enumerate(heads):
+        ws.write_string(row, col, h, b.f_header)
+    row += 1
+    t60 = ("=requirements_zero_to_sixty", si["requirements_zero_to_sixty"], "s")
+    cruise = ("=requirements_cruise_speed*3.6", si["requirements_cruise_speed"] * 3.6, "km/h")
+    grade_pct = math.tan(si["requirements_grade"]) * 100
+    grade = ("=TAN(requirements_grade)*100", grade_pct, "%")
+    dd = d.to_dict()
+
+    def value_or_text(v, scale, text):
+        return v * scale if _num(v) else text
+
+    rows = [
+        ("0-60 mph time", t60, "zero_to_sixty_required_battery_power", "Minimum battery power for the target",
+         value_or_text(dd["zero_to_sixty_required_battery_power"], 1e-3, dd["zero_to_sixty_required_battery_power_text"]),
+         "kW", ("/" + repr(model.W_PER_HP / 1000), "hp"),
+         "=battery_max_power/1000", "=IF(ISNUMBER({n}),{c}-{n},\"n/a\")",
+         '=IF(AND(ISNUMBER({n}),N({m})>=0),"PASS","FAIL")', dd["zero_to_sixty_required_battery_power_text"]),
+        ("0-60 mph time", t60, "zero_to_sixty_required_torque_scale", "Minimum factor on the motor's torque column",
+         value_or_text(dd["zero_to_sixty_required_torque_scale"], 1.0, dd["zero_to_sixty_required_torque_scale_text"]),
+         "-", None, "=1", "=IF(ISNUMBER({n}),{c}-{n},\"n/a\")",
+         '=IF(AND(ISNUMBER({n}),N({m})>=0),"PASS","FAIL")', dd["zero_to_sixty_required_torque_scale_text"]),
+        ("0-60 mph time and cruise speed", t60, "gear_ratio_min", "Smallest gear ratio meeting the 0-60 target",
+         value_or_text(dd["gear_ratio_min"], 1.0, dd["gear_ratio_window_text"]), "-", None,
+         "=drivetrain_gear_ratio", "=IF(ISNUMBER({n}),{c}-{n},\"n/a\")",
+         '=IF(AND(ISNUMBER({n}),N({m})>=0),"PASS","FAIL")', dd["gear_ratio_window_text"]),
+        ("0-60 mph time and cruise speed", cruise, "gear_ratio_max",
+         "Largest gear ratio (0-60 target, motor speed limit at cruise)",
+         value_or_text(dd["gear_ratio_max"], 1.0, dd["gear_ratio_window_text"]), "-", None,
+         "=drivetrain_gear_ratio", "=IF(ISNUMBER({n}),{n}-{c},\"n/a\")",
+         '=IF(AND(ISNUMBER({n}),N({m})>=0),"PASS","FAIL")', dd["gear_ratio_window_text"]),
+        ("Maximum cruise speed", cruise, "top_speed", "Top speed (tractive force = road load, or motor speed limit)",
+         value_or_text(dd["top_speed"], 3.6, "n/a"), "km/h", ("/" + repr(model.MPS_PER_MPH * 3.6), "mph"),
+         "=requirements_cruise_speed*3.6", "=IF(ISNUMBER({n}),{n}-{c},\"n/a\")",
+         '=IF(AND(ISNUMBER({n}),N({m})>=0),"PASS","FAIL")', f"limited by {dd['top_speed_limited_by']}"),
+        ("Gradeability at requirements.grade_speed", grade, "max_grade_at_speed",
+         f"Steepest grade held at {si['requirements_grade_speed'] * 3.6:.0f} km/h",
+         value_or_text(dd["max_grade_at_speed"], 1.0, "n/a"), "%", None,
+         "=TAN(requirements_grade)*100", "=IF(ISNUMBER({n}),{n}-{c},\"n/a\")",
+         '=IF(AND(ISNUMBER({n}),N({m})>=0),"PASS","FAIL")', f"limited by {dd['max_grade_at_speed_limited_by']}"),
+        ("Gradeability from rest", grade, "max_start_grade", "Steepest grade to start on from rest",
+         value_or_text(dd["max_start_grade"], 1.0, "n/a"), "%", None,
+         "=TAN(requirements_grade)*100", "=IF(ISNUMBER({n}),{n}-{c},\"n/a\")",
+         '=IF(AND(ISNUMBER({n}),N({m})>=0),"PASS","FAIL")', f"limited by {dd['max_start_grade_limited_by']}"),
+    ]
+    for req, target, name, label, value, unit, us, cand, margin_f, status_f, how in rows:
+        ws.write_string(row, 0, req, b.f_text)
+        b.formula(ws, row, 1, target[0], target[1], b.f_formula)
+        ws.write_string(row, 2, target[2], b.f_text)
+        ws.write_string(row, 3, f"{label}  [{name}]", b.f_text)
+        if _num(value):
+            ws.write_number(row, 4, float(value), b.f_python)
+        else:
+            ws.write_string(row, 4, str(value), b.f_python_gen)
+        b.define(name, "Requirements", row, 4)
+        ws.write_string(row, 5, unit, b.f_text)
+        if us is not None:
+            conv, us_unit = us
+            us_val = value / float(conv[1:]) if _num(value) else "n/a"
+            b.formula(ws, row, 6, f'=IF(ISNUMBER({name}),{name}{conv},"n/a")', us_val,
+                      b.f_output if _num(us_val) else b.f_formula_gen)
+            ws.write_string(row, 7, us_unit, b.f_text)
+        cformula = cand
+        cvalue = _eval_candidate(cformula, si)
+        b.formula(ws, row, 8, cformula, cvalue, b.f_formula)
+        c_ref = f"I{row + 1}"
+        m_ref = f"J{row + 1}"
+        if _num(value):
+            mvalue = (cvalue - value) if "{c}-{n}" in margin_f else (value - cvalue)
+        else:
+            mvalue = "n/a"
+        b.formula(ws, row, 9, margin_f.format(n=name, c=c_ref), mvalue, b.f_formula if _num(mvalue)
+                  else b.f_formula_gen)
+        svalue = "PASS" if _num(mvalue) and mvalue >= 0 else "FAIL"
+        b.formula(ws, row, 10, status_f.format(n=name, m=m_ref), svalue, b.f_check)
+        ws.conditional_format(row, 10, row, 10, {"type": "cell", "criteria": "==", "value": '"PASS"',
+                                                 "format": b.f_ok})
+        ws.conditional_format(row, 10, row, 10, {"type": "cell", "criteria": "==", "value": '"FAIL"',
+                                                 "format": b.f_bad})
+        ws.write_string(row, 11, how, b.f_name)
+        row += 1
+    return _supplier_block(w, row + 1)
+
+
+def _eval_candidate(formula, si):
+    f = formula.lstrip("=")
+    table = {
+        "battery_max_power/1000": si["battery_max_power"] / 1000,
+        "1": 1.0,
+        "drivetrain_gear_ratio": si["drivetrain_gear_ratio"],
+        "requirements_cruise_speed*3.6": si["requirements_cruise_speed"] * 3.6,
+        "TAN(requirements_grade)*100": math.tan(si["requirements_grade"]) * 100,
+    }
+    return table[f]
+
+
+def _supplier_block(w, row):
+    """Rated (continuous) vs peak motor and battery requirements, as a supplier reads them."""
+    b, ws, si, r, run = w.b, w.ws_req, w.si, w.r, w.dynamic.run
+    ws.write_string(row, 0, "Component requirements for the supplier: rated (continuous, maximum cruise speed) "
+                            "vs peak (0-60 mph run)", b.f_subtitle)
+    row += 1
+    for col, h in enumerate(["Component", "", "", "Quantity", "Rated", "Unit", "Peak", "Unit"]):
+        ws.write_string(row, col, h, b.f_header)
+    row += 1
+    motor_speed = si["requirements_cruise_speed"] * si["drivetrain_gear_ratio"] / si["vehicle_wheel_radius"]
+    rated_torque = r["cruise_wheel_power"] / motor_speed
+    rows = [
+        ("Motor", "Power (mechanical)", ("=cruise_motor_power", r["cruise_motor_power"]),
+         ("=peak_motor_power", run.peak_motor_power / 1000), "kW"),
+        ("Motor", "Torque", ("=cruise_wheel_power/(requirements_cruise_speed*drivetrain_gear_ratio"
+                             "/vehicle_wheel_radius)", rated_torque),
+         ("=peak_motor_torque", run.peak_motor_torque), "N*m"),
+        ("Motor", "Speed at the cruise speed", ("=requirements_cruise_speed*drivetrain_gear_ratio"
+                                                "/vehicle_wheel_radius*30/PI()", motor_speed * 30 / math.pi),
+         None, "rpm"),
+        ("Battery", "Power (electrical)", ("=cruise_battery_power", r["cruise_battery_power"]),
+         ("=peak_battery_power", run.peak_battery_power / 1000), "kW"),
+        ("Battery", "Current at the pack voltage", ("=cruise_battery_current", r["cruise_battery_current"]),
+         ("=peak_battery_current", run.peak_battery_current), "A"),
+        ("Battery", "Energy for the range (at the wheels / eta)",
+         ("=range_trip_energy/drivetrain_efficiency", r["range_trip_energy"] / si["drivetrain_efficiency"]),
+         None, "kWh"),
+    ]
+    for comp, qty, rated, peak, unit in rows:
+        ws.write_string(row, 0, comp, b.f_text)
+        ws.write_string(row, 3, qty, b.f_text)
+        b.formula(ws, row, 4, rated[0], rated[1], b.f_output)
+        ws.write_string(row, 5, unit, b.f_text)
+        if peak is not None:
+            b.formula(ws, row, 6, peak[0], peak[1], b.f_output)
+            ws.write_string(row, 7, unit, b.f_text)
+        row += 1
+    return row

@@ -1,0 +1,345 @@
+"""Trade-off studies: sweeps of any input against any output, and sensitivity.
+
+Declared in the input file under ``studies``::
+
+    studies:
+      sweeps:
+        - name: 0-60 time over battery mass and gear ratio
+          output: zero_to_sixty_time
+          x: {input: battery.mass, start: 500 lb, stop: 2500 lb, points: 21}
+          y: {input: drivetrain.gear_ratio, start: 6, stop: 14, points: 17}
+      sensitivity:
+        step: 0.1                     # +-10 % of each input
+        outputs: [zero_to_sixty_time, cruise_motor_power, range_max_distance]
+
+Steady-state outputs stay **live formulas** (the formula chain inlined by
+:mod:`evbook.expand`, the swept inputs replaced by the axis cells); dynamic
+outputs are computed in Python, all design points at once
+(:func:`evbook.grid.zero_to_sixty_grid`). The axes are layout: they follow the
+input file (rebuild to change them).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .units import UnitProblem, parse_quantity
+
+#: Outputs a study may report: label, unit, kind, and the requirement as
+#: (comparison, Excel expression over input names) or None.
+OUTPUTS = {
+    "zero_to_sixty_time": ("0-60 mph time (eqs. 17-23)", "s", "dynamic", ("<=", "requirements_zero_to_sixty")),
+    "peak_battery_power": ("Peak battery power in the 0-60 run", "kW", "dynamic", ("<=", "battery_max_power/1000")),
+    "traction_limited_share": ("Share of the 0-60 run traction limited", "%", "dynamic", None),
+    "cruise_motor_power": ("Rated motor power at the cruise speed (eq. 4)", "kW", "steady", None),
+    "cruise_battery_power": ("Rated battery power at the cruise speed", "kW", "steady",
+                             ("<=", "battery_max_power/1000")),
+    "cruise_battery_current": ("Battery current at the cruise speed", "A", "steady",
+                               ("<=", "battery_max_power/battery_voltage")),
+    "range_trip_energy": ("Trip energy (eqs. 6-7)", "kWh", "steady",
+                          ("<=", "battery_specific_energy*battery_mass*drivetrain_efficiency/3600000")),
+    "range_max_distance": ("Maximum distance (eq. 11)", "km", "steady", (">=", "requirements_range/1000")),
+    "range_required_battery_mass": ("Minimum battery mass (eq. 15)", "kg", "steady", ("<=", "battery_mass")),
+    "range_required_specific_energy": ("Minimum specific energy (eq. 16)", "MJ/kg", "steady",
+                                       ("<=", "battery_specific_energy/1000000")),
+}
+DEFAULT_SENSITIVITY_OUTPUTS = ("zero_to_sixty_time", "cruise_motor_power", "range_max_distance")
+TORQUE_SCALE = "motor.torque_scale"          # pseudo-input of the dynamic studies
+MAX_LIVE_CELLS = 2500                        # steady-state tables: one long formula per cell
+MAX_PYTHON_CELLS = 40000
+
+
+@dataclass(frozen=True)
+class Axis:
+    """One axis of a sweep: an input key and its grid, in the unit as typed."""
+
+    key: str                  # YAML key, e.g. battery.mass (or motor.torque_scale)
+    name: str                 # SI name, e.g. battery_mass
+    start: float
+    stop: float
+    points: int
+    unit: str                 # as typed ('' for plain numbers)
+    factor: float             # SI = value * factor (slope: atan(value*factor))
+    slope: bool = False
+    start_text: str = ""
+    stop_text: str = ""
+
+    @property
+    def values(self) -> np.ndarray:
+        """Grid values in the typed unit."""
+        return self.start + (self.stop - self.start) * np.arange(self.points) / (self.points - 1)
+
+    @property
+    def si_values(self) -> np.ndarray:
+        v = self.values * self.factor
+        return np.arctan(v) if self.slope else v
+
+    def si_expression(self, ref: str) -> str:
+        """Excel expression of the SI value of an axis cell ``ref``."""
+        if self.slope:
+            return f"ATAN({ref}*{self.factor!r})"
+        return f"({ref}*{self.factor!r})" if self.factor != 1.0 else f"({ref})"
+
+
+@dataclass(frozen=True)
+class Sweep:
+    name: str
+    output: str
+    axes: tuple               # (x,) or (x, y)
+
+    @property
+    def kind(self) -> str:
+        return OUTPUTS[self.output][2]
+
+
+@dataclass(frozen=True)
+class Sensitivity:
+    step: float
+    outputs: tuple
+    inputs: tuple             # SI names
+
+
+@dataclass
+class StudySpecs:
+    sweeps: list = field(default_factory=list)
+    sensitivity: Sensitivity | None = None
+
+
+def _numeric_fields():
+    from .inputs import FIELDS
+
+    return {f.key: f for f in FIELDS if f.dimension not in ("choice",)}
+
+
+def _dynamic_names():
+    from .grid import GRID_INPUTS
+
+    return set(GRID_INPUTS)
+
+
+def default_sensitivity_inputs(inputs) -> tuple:
+    """Numeric vehicle, environment, battery and drivetrain inputs with a non-zero value."""
+    out = []
+    for item in inputs.items.values():
+        f = item.field
+        if f.path[0] in ("vehicle", "environment", "battery", "drivetrain") and f.dimension != "choice" \
+                and item.si != 0:
+            out.append(item.name)
+    return tuple(out)
+
+
+def load(block, inputs, lines, err):
+    """Validate ``studies.sweeps`` and ``studies.sensitivity``; returns StudySpecs."""
+    from .inputs import _plain_number, _suggest
+
+    specs = StudySpecs()
+    fields = _numeric_fields()
+    sweeps = block.get("sweeps") or []
+    if not isinstance(sweeps, list):
+        raise err(("studies", "sweeps"), "must be a list of sweeps")
+    for i, raw in enumerate(sweeps):
+        path = ("studies", "sweeps", f"[{i}]")
+        if not isinstance(raw, dict):
+            raise err(path, "must be a mapping with output, x and optionally y and name")
+        for key in raw:
+            if key not in ("name", "output", "x", "y"):
+                raise err(path + (key,), f"unknown key{_suggest(key, ('name', 'output', 'x', 'y'))}")
+        output = raw.get("output")
+        if output not in OUTPUTS:
+            raise err(path + ("output",), f"unknown output {output!r}{_suggest(str(output), OUTPUTS)}")
+        kind = OUTPUTS[output][2]
+        if kind == "dynamic" and inputs.motor is None:
+            inputs.warnings.append(f"studies.sweeps[{i}]: {output} needs the motor section (the dynamic model); "
+                                   "study skipped")
+            continue
+        axes = []
+        for axis_key in ("x", "y"):
+            spec = raw.get(axis_key)
+            apath = path + (axis_key,)
+            if spec is None:
+                if axis_key == "x":
+                    raise err(apath, "missing required key")
+                continue
+            if not isinstance(spec, dict) or set(spec) - {"input", "start", "stop", "points"} or \
+                    not {"input", "start", "stop", "points"} <= set(spec):
+                raise err(apath, "must be {input: <yaml key>, start: <value>, stop: <value>, points: <n>}")
+            key = spec["input"]
+            if key == TORQUE_SCALE:
+                if kind != "dynamic":
+                    raise err(apath + ("input",), f"{TORQUE_SCALE} only applies to dynamic outputs")
+                f = None
+            elif key not in fields:
+                raise err(apath + ("input",), f"unknown input {key!r}{_suggest(str(key), fields)}")
+            else:
+                f = fields[key]
+                if kind == "dynamic" and f.name not in _dynamic_names():
+                    raise err(apath + ("input",), f"{key} does not enter the 0-60 run; sweep a steady-state "
+                                                  "output over it instead")
+            ends = []
+            for end in ("start", "stop"):
+                rawv = spec[end]
+                if f is None or f.dimension in ("number", "count"):
+                    v = _plain_number(rawv)
+                    if v is None or (f is None and not v > 0):
+                        raise err(apath + (end,), f"expected a {'positive ' if f is None else ''}plain number, "
+                                                  f"got {rawv!r}")
+                    ends.append((float(v), "", 1.0, False, str(rawv)))
+                else:
+                    try:
+                        q = parse_quantity(rawv, f.dimension)
+                    except UnitProblem as exc:
+                        raise err(apath + (end,), str(exc)) from None
+                    ends.append((q.value, q.unit, q.factor, q.slope, str(rawv)))
+            (a, ua, fa, sa, ta), (b, ub, fb, sb, tb) = ends
+            if ua != ub:
+                raise err(apath + ("stop",), f"start and stop must use the same unit ({ua!r} vs {ub!r})")
+            if not a < b:
+                raise err(apath + ("stop",), "must be greater than start")
+            points = _plain_number(spec["points"])
+            if points is None or not float(points).is_integer() or not 2 <= points <= 200:
+                raise err(apath + ("points",), "must be a whole number from 2 to 200")
+            axis = Axis(key, "motor_torque_scale" if f is None else f.name, a, b, int(points), ua, fa, sa, ta, tb)
+            if f is not None:
+                lo, hi = axis.si_values[0], axis.si_values[-1]
+                from .inputs import _check_bounds
+
+                for v, end in ((lo, "start"), (hi, "stop")):
+                    _check_bounds(f, v, ends[0][4] if end == "start" else ends[1][4], apath + (end,), err)
+            axes.append(axis)
+        if len(axes) == 2 and axes[0].name == axes[1].name:
+            raise err(path + ("y",), "x and y must be different inputs")
+        cells = int(np.prod([ax.points for ax in axes]))
+        limit = MAX_LIVE_CELLS if kind == "steady" else MAX_PYTHON_CELLS
+        if cells > limit:
+            raise err(path, f"{cells} cells: at most {limit} for a {kind} output")
+        name = raw.get("name") or f"{OUTPUTS[output][0]} over " + " and ".join(ax.key for ax in axes)
+        if not isinstance(name, str):
+            raise err(path + ("name",), "must be text")
+        specs.sweeps.append(Sweep(name, output, tuple(axes)))
+    sens = block.get("sensitivity")
+    if sens is not None:
+        path = ("studies", "sensitivity")
+        if not isinstance(sens, dict):
+            raise err(path, "must be a mapping with step, outputs, inputs")
+        for key in sens:
+            if key not in ("step", "outputs", "inputs"):
+                raise err(path + (key,), f"unknown key{_suggest(key, ('step', 'outputs', 'inputs'))}")
+        step = _plain_number(sens.get("step", 0.1))
+        if step is None or not 0 < step < 1:
+            raise err(path + ("step",), "must be a fraction in (0, 1), e.g. 0.1 for +-10 %")
+        outs = sens.get("outputs") or list(DEFAULT_SENSITIVITY_OUTPUTS)
+        if isinstance(outs, str):
+            outs = [o.strip() for o in outs.split(",") if o.strip()]
+        for o in outs:
+            if o not in OUTPUTS:
+                raise err(path + ("outputs",), f"unknown output {o!r}{_suggest(str(o), OUTPUTS)}")
+        if inputs.motor is None:
+            outs = [o for o in outs if OUTPUTS[o][2] == "steady"]
+        ins = sens.get("inputs")
+        if ins is None:
+            names = default_sensitivity_inputs(inputs)
+        else:
+            if isinstance(ins, str):
+                ins = [k.strip() for k in ins.split(",") if k.strip()]
+            names = []
+            for k in ins:
+                if k not in fields:
+                    raise err(path + ("inputs",), f"unknown input {k!r}{_suggest(str(k), fields)}")
+                names.append(fields[k].name)
+        specs.sensitivity = Sensitivity(float(step), tuple(outs), tuple(names))
+    return specs
+
+
+# ---------------------------------------------------------------------------
+# Python values
+# ---------------------------------------------------------------------------
+def steady_value(si: dict, output: str):
+    from . import model
+
+    return model.steady_state(si)[output]
+
+
+def _dynamic_values(si, motor, output, overrides):
+    from . import grid
+
+    res = grid.zero_to_sixty_grid(si, motor, **overrides)
+    if output == "zero_to_sixty_time":
+        return res.time_to_60
+    if output == "peak_battery_power":
+        return res.peak_battery_power / 1000
+    if output == "traction_limited_share":
+        return res.traction_limited_share * 100
+    raise KeyError(output)
+
+
+def sweep_values(inputs, sweep: Sweep) -> np.ndarray:
+    """Output values over the sweep's grid, shape (ny, nx) or (nx,); nan/text where not defined."""
+    si = inputs.si
+    axes = sweep.axes
+    if sweep.kind == "dynamic":
+        if len(axes) == 1:
+            overrides = {axes[0].name: axes[0].si_values}
+        else:
+            overrides = {axes[0].name: axes[0].si_values[None, :], axes[1].name: axes[1].si_values[:, None]}
+        return _dynamic_values(si, inputs.motor, sweep.output, overrides)
+    shape = tuple(ax.points for ax in reversed(axes))
+    out = np.empty(shape, dtype=object)
+    for idx in np.ndindex(*shape):
+        point = dict(si)
+        for ax, k in zip(reversed(axes), idx):
+            point[ax.name] = float(ax.si_values[k])
+        out[idx] = steady_value(point, sweep.output)
+    return out
+
+
+def sensitivity_values(inputs, spec: Sensitivity, progress=None):
+    """{output: [(input name, base, low, high)]} for +-step on each input (Python)."""
+    si = inputs.si
+    result = {}
+    for output in spec.outputs:
+        kind = OUTPUTS[output][2]
+        rows = []
+        if kind == "dynamic":
+            base = _dynamic_one(si, inputs.motor, output, {})
+            for n in (n for n in spec.inputs if n in _dynamic_names()):
+                low = _dynamic_one(si, inputs.motor, output, {n: si[n] * (1 - spec.step)})
+                high = _dynamic_one(si, inputs.motor, output, {n: si[n] * (1 + spec.step)})
+                rows.append((n, base, low, high))
+                if progress:
+                    progress(1)
+        else:
+            base = steady_value(si, output)
+            for n in spec.inputs:
+                low = steady_value({**si, n: si[n] * (1 - spec.step)}, output)
+                high = steady_value({**si, n: si[n] * (1 + spec.step)}, output)
+                rows.append((n, base, low, high))
+        result[output] = rows
+    return result
+
+
+def _dynamic_one(si, motor, output, overrides):
+    from . import dynamics
+
+    try:
+        run = dynamics.simulate_zero_to_sixty({**si, **overrides}, motor)
+    except ValueError:
+        return math.nan
+    if output == "zero_to_sixty_time":
+        return run.time_to_60 if run.reached else math.nan
+    if output == "peak_battery_power":
+        return run.peak_battery_power / 1000
+    if output == "traction_limited_share":
+        return run.traction_limited_share * 100
+    raise KeyError(output)
+
+
+def swing(row) -> float:
+    """Largest |change| of a sensitivity row, for sorting (nan and text count as 0)."""
+    _, base, low, high = row
+    vals = [v for v in (low, high) if isinstance(v, float) and math.isfinite(v)]
+    if not isinstance(base, float) or not math.isfinite(base) or not vals:
+        return 0.0
+    return max(abs(v - base) for v in vals)
