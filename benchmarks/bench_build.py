@@ -34,16 +34,19 @@ def main():
         steady = Path(tmp) / "f150_steady.yaml"
         data = yaml.safe_load((ROOT / "templates" / "f150.yaml").read_text())
         data.pop("motor")
+        data["studies"]["sweeps"] = [s for s in data["studies"].get("sweeps", [])
+                                     if s["output"] != "zero_to_sixty_time"]     # dynamic studies need the motor
         steady.write_text(yaml.safe_dump(data, sort_keys=False))
         cases = [("templates/f150.yaml (steady state + dynamic sheets)", ROOT / "templates" / "f150.yaml", 1.5),
                  ("the template without its motor (steady state only)", steady, 1.0)]
         print(f"evbook build, whole process (imports included), {args.runs} runs on {os.cpu_count()} cores:")
         for label, src, goal in cases:
-            out = Path(tmp) / "book.xlsx"
+            out = Path(tmp) / f"book_{src.stem}.xlsx"
             times = []
             for _ in range(args.runs + 1):
                 t0 = time.perf_counter()
-                subprocess.run(cmd + ["build", str(src), "-o", str(out)], check=True, stdout=subprocess.DEVNULL)
+                subprocess.run(cmd + ["build", str(src), "-o", str(out), "--force"], check=True,
+                               stdout=subprocess.DEVNULL)
                 times.append(time.perf_counter() - t0)
             times = times[1:]          # the first run warms the file cache
             print(f"  {label}:\n    median {statistics.median(times):.3f} s   min {min(times):.3f} s   "

@@ -72,8 +72,8 @@ def main(argv=None):
           f"{np.nanmin(res.peak_battery_power) / 1e3:.1f}-{np.nanmax(res.peak_battery_power) / 1e3:.1f} kW")
     print(f"  largest error estimate (Kronrod - Gauss) {np.nanmax(res.error_estimate):.1e} s")
 
-    print(f"\nTime of the 10,000-point grid (goal <= 2 s), defaults (rule {grid.RULE!r}, "
-          f"switch_samples {grid.SWITCH_SAMPLES}, chunk_size {grid.CHUNK}):")
+    print(f"\nTime of the 10,000-point grid (goal <= 2 s), defaults (rule {grid.RULE!r}, tol {grid.TOL:g} s, "
+          f"chunk_size {grid.CHUNK}):")
     samples = timed(run, args.runs)
     print("  zero_to_sixty_grid  " + describe(samples))
     print(f"  = {statistics.median(samples) / res.time_to_60.size * 1e6:.1f} us per point")
@@ -94,17 +94,16 @@ def main(argv=None):
         print(f"  chunk_size {chunk:5d}: {t * 1e3:7.1f} ms, peak traced memory {peak / 2**20:6.1f} MB")
 
     # Accuracy: against a much finer run of the same quadrature, and against solve_ivp.
-    reference = run(rule="gk15", tol=1e-13, switch_samples=32)
-    print("\nAccuracy and cost vs resolution (error: max over the 10,000 points against "
-          "gk15, tol 1e-13, 32 switch samples):")
+    reference = run(rule="gk15", tol=1e-13)
+    print("\nAccuracy and cost vs resolution (error: max over the 10,000 points against gk15 at tol 1e-13):")
     for rule in ("gk7", "gk15"):
-        for switch_samples in (1, 2, 4, 8):
-            r = run(rule=rule, switch_samples=switch_samples)
-            t = statistics.median(timed(lambda: run(rule=rule, switch_samples=switch_samples),
-                                        max(args.runs // 2, 3)))
+        for tol in (1e-2, 1e-4, 1e-6, 1e-8):
+            r = run(rule=rule, tol=tol)
+            t = statistics.median(timed(lambda: run(rule=rule, tol=tol), max(args.runs // 2, 3)))
             err = np.nanmax(np.abs(r.time_to_60 - reference.time_to_60))
-            print(f"  {rule:5s} switch_samples {switch_samples:2d}: {t * 1e3:7.1f} ms   max error {err:.1e} s")
+            print(f"  {rule:5s} tol {tol:5.0e} s: {t * 1e3:7.1f} ms   max error {err:.1e} s")
 
+    simulate_zero_to_sixty(si, motor)                  # warm-up: imports scipy.integrate
     rng = np.random.default_rng(2024)
     cells = [(int(rng.integers(100)), int(rng.integers(100))) for _ in range(args.sample)]
     print(f"\nAgainst simulate_zero_to_sixty (solve_ivp) on {len(cells)} random points of the grid "

@@ -187,6 +187,80 @@ def test_no_override_is_the_template(f150):
     assert_allclose(res.peak_battery_power, 140e3, rtol=1e-12)       # the battery cap binds (template)
 
 
+def test_two_cap_switches_in_one_table_segment(f150):
+    # At 322.55 kg and G = 13.64 the table's battery power T omega / eff peaks at
+    # 140.91 kW inside the 3500-4500 rpm segment (V = 10.53 m/s): below that
+    # power the battery cap binds in the middle of the segment only, between two
+    # switches that close in on each other as P_b,max rises to the peak. A
+    # search that looked only at the segment's ends would miss both (2e-5 s).
+    si, motor = f150
+    si = dict(si, battery_mass=322.55457422222224, drivetrain_gear_ratio=13.636363636363637)
+    power = np.array([140.0e3, 140.9e3, 140.909e3, 140.9097e3])
+    res = zero_to_sixty_grid(si, motor, battery_max_power=power)
+    for k, p in enumerate(power):
+        run = simulate_zero_to_sixty(dict(si, battery_max_power=p), motor, rtol=1e-10, atol=1e-10)
+        assert abs(res.time_to_60[k] - run.time_to_60) <= 2e-8            # solve_ivp's error: ~3e-9 s
+
+
+def test_polynomial_forms_behind_the_switch_search(f150):
+    # The search for switches and stalls relies on these forms of the physics
+    # (see evbook.grid): omega (T - P eff / omega) quadratic in a table segment;
+    # V (F_power - F_limit) and V a(V) cubic where the cap binds or not throughout.
+    si, motor = f150
+    q, _, _, _, curve, _ = grid._parameters(dict(si, battery_max_power=60e3), motor, {})
+    q = grid._derived(q)
+    model = grid._Model("rear", curve)
+    rows = curve[0] * si["vehicle_wheel_radius"] / si["drivetrain_gear_ratio"]
+
+    def residual(v, values, degree):
+        fit = np.polyval(np.polyfit(v, values, degree), v)
+        return np.max(np.abs(fit - values)) / np.max(np.abs(values))
+
+    # 60 kW caps the torque from 5.24 m/s on (omega T / eff = 60 kW at 1430 rpm):
+    # segment 0 (0-1000 rpm) is uncapped, 1 holds the switch, 2 and 3 are capped;
+    # no traction limit (mu = 0.95, G = 10).
+    pure = []
+    for k in range(4):                                       # four table segments
+        v = np.linspace(rows[k] + 1e-3, rows[k + 1] - 1e-3, 9)
+        st = model.state(v, q, margins=True)
+        assert not st["traction_limited"].any()
+        # quadratic fits to ~1e-16 relative; 1e-12 leaves room for round-off in polyfit
+        assert residual(v, v * model.margin(v, q, "cap_margin"), 2) < 1e-12
+        capped = st["cap_margin"] > 0
+        if capped.all() or not capped.any():                 # cap-pure: cubic forms
+            pure.append(k)
+            assert residual(v, v * st["traction_margin"], 3) < 1e-12
+            assert residual(v, v * st["acceleration"], 3) < 1e-12
+    assert pure == [0, 2, 3]
+
+
+def test_cubic_form_when_traction_limited(f150):
+    # V a(V) = V (F_limit - D_A - R_x) / m: a cubic (F_limit = l0 + l2 V^2).
+    si, motor = f150
+    q, _, _, _, curve, _ = grid._parameters(dict(si, environment_road_friction_coefficient=0.4), motor, {})
+    q = grid._derived(q)
+    v = np.linspace(0.5, 3.5, 9)
+    st = grid._Model("rear", curve).state(v, q)
+    assert st["traction_limited"].all()
+    fit = np.polyval(np.polyfit(v, v * st["acceleration"], 3), v)
+    assert np.max(np.abs(fit - v * st["acceleration"])) < 1e-12 * np.max(np.abs(v * st["acceleration"]))
+
+
+def test_dips_to_zero_between_nodes():
+    # A stub model whose V a(V) is a cubic that dips below zero between the nodes
+    # of the 7-point rule on [0, 2]: a(V) = ((V - 1.2)^2 - 0.001) (V + 3) / V.
+    class Stub:
+        def state(self, v, p):
+            return {"acceleration": ((v - 1.2) ** 2 - 0.001) * (v + 3.0) / v}
+
+    nodes = RULES["gk7"][0]
+    mid, half = np.array([1.0, 3.0]), np.array([1.0, 1.0])
+    speeds = mid[:, None] + half[:, None] * nodes[None, :]
+    accel = Stub().state(speeds, None)["acceleration"]
+    assert np.all(accel[0] > 0)                              # every node of [0, 2] misses the dip
+    assert list(grid._dips_to_zero(Stub(), None, speeds, accel, mid, half, nodes)) == [True, False]
+
+
 # =============================================================================
 # Not reaching 60 mph
 # =============================================================================

@@ -60,7 +60,10 @@ def compute(inputs) -> DynamicResults:
     s = model.sweep_positions(int(si["studies_fig9_points"]))
     lo, hi = si["studies_fig9_battery_mass_min"], si["studies_fig9_battery_mass_max"]
     masses = lo + (hi - lo) * s
-    times = dynamics.zero_to_sixty_vs_battery_mass(si, inputs.motor, masses)
+    from .grid import zero_to_sixty_grid
+
+    # all battery masses at once (vectorised quadrature; agrees with solve_ivp to well under 1 ms, tests/test_grid.py)
+    times = zero_to_sixty_grid(si, inputs.motor, battery_mass=masses).time_to_60
     return DynamicResults(run, trace, masses, times)
 
 

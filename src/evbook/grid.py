@@ -17,17 +17,36 @@ from rest, so the time to 60 mph is a quadrature rather than an ODE:
 a(V) is continuous but has kinks, at speeds that differ per design point: the
 motor-table rows (omega_k r / G), and the speeds where the battery power cap
 starts or stops binding and where the tyre limit takes over or lets go. Each
-point's range [0, 60 mph] is cut at its kinks so that a(V) is smooth on every
-segment: at the table rows exactly, and at the cap and traction switches found
-as sign changes of (table torque - battery-limited torque) and (power-limited
-force - traction limit) between a few samples per table segment, refined by
-bisection. All segments of all points are then integrated together with a
-Gauss-Kronrod rule (7 points by default); a segment whose Kronrod-Gauss
-difference exceeds its share of the tolerance is halved and integrated again,
-still vectorised over the segments concerned. On smooth segments the rule
-converges so fast that the F-150 grids agree with a 15-point, 1e-13-tolerance
-run to ~1e-14 s and with solve_ivp to its own error (``tests/test_grid.py``,
-``benchmarks/bench_grid.py``).
+point's range [0, 60 mph] is cut at all of its kinks, so that a(V) is smooth
+on every segment, and the segments of all points are integrated together.
+
+1. Table rows: omega_k r / G, exactly.
+2. Battery-cap switches, in each table segment: the zeros of
+   (table torque - battery-limited torque). Torque and efficiency are linear
+   in omega there (the table is interpolated linearly), so omega times this
+   margin is a quadratic; its values at 3 points fix it, and its vertex with
+   the segment's ends brackets every zero (one sign change per zero).
+3. Tyre-limit switches, in each piece where the cap binds or does not bind
+   throughout: the zeros of (power-limited force - traction limit). Drag and
+   lift are quadratic in V, so V times this margin is a cubic; 4 points fix
+   it, its two critical points and the ends bracket every zero.
+4. Bisection on the margins themselves (not on the fits) refines each zero.
+5. Gauss-Kronrod quadrature (7 points by default) on every smooth segment,
+   all segments in one array; a segment whose Kronrod-Gauss difference
+   exceeds its share of the tolerance is halved and integrated again. Smooth
+   as the segments are, that rarely happens: on the F-150 grids the 7-point
+   rule agrees with a 15-point, 1e-13-tolerance run to ~1e-14 s, and with
+   solve_ivp to the solver's own error (``tests/test_grid.py``,
+   ``benchmarks/bench_grid.py``).
+
+Not reaching 60 mph (a(V) <= 0 somewhere) is found exactly the same way: V a(V)
+is a cubic on each smooth segment, so a(V) > 0 at the segment's ends, at its
+nodes and at the cubic's critical points means a(V) > 0 throughout.
+
+The polynomial forms only place samples; if the physics changed (a non-linear
+efficiency map, say), the search would still look at 5 to 8 speeds per piece
+and the quadrature would still use the physics functions at its nodes
+(``tests/test_grid.py`` checks the forms).
 
 Reference: "Requirement Development for Electrical Vehicles Using Simulation
 Tools" (the paper in ``shared/seed``), Section III.
@@ -88,13 +107,16 @@ STATUS_TEXT = {
 #: (``benchmarks/bench_grid.py``).
 TOL = 1e-6
 
-#: Bisection steps that refine a switch speed (a bracket, a fraction of a table
-#: segment, shrinks by 2**-BISECTIONS: ~1e-9 m/s).
+#: Bisection steps that refine a switch speed: a bracket, a fraction of a table
+#: segment, shrinks by 2**-BISECTIONS to ~3e-10 m/s. A kink that far inside a
+#: segment costs the 0-60 time nothing (the error is quadratic in the offset);
+#: the share traction limited moves linearly with a tyre-limit switch, ~1e-11.
 BISECTIONS = 30
 
 #: Golden-section steps that locate the peak battery power inside a segment
-#: (the bracket shrinks to 0.618**GOLDEN_STEPS of the segment).
-GOLDEN_STEPS = 30
+#: (the bracket shrinks to 0.618**GOLDEN_STEPS ~ 1e-5 of the segment, the
+#: power then to ~1e-10 of its maximum).
+GOLDEN_STEPS = 24
 
 #: Halvings of a segment at most, in the adaptive pass.
 MAX_LEVELS = 30
@@ -107,8 +129,9 @@ ROUNDOFF = 50 * np.finfo(float).eps
 #: many times the segments of the first (bounds the memory in hard cases).
 SEGMENT_GROWTH = 8
 
-#: Design points integrated together (bounds the size of the work arrays:
-#: about 10-20 MB per 1000 points at the F-150's table of 9 rows).
+#: Design points integrated together: bounds the work arrays (~10 MB per 1000
+#: points for the F-150's 9-row motor table); 1000-2500 is also the fastest
+#: (``benchmarks/bench_grid.py``).
 CHUNK = 1000
 
 
@@ -497,7 +520,8 @@ def _sign_changes(model, q, point, lo, hi, kind, degree, full_state=False):
     itself, not the fit). Were the model not polynomial, this would still be a
     search on ``degree + 3`` or more samples per piece.
 
-    Returns ``(root_point, root_speed, samples)``; with ``full_state``,
+    Returns ``(row, root_speed, samples)``: the piece of each zero (sorted, the
+    zeros of a piece increasing) and its speed; with ``full_state``,
     ``samples`` is :meth:`_Model.state` at the piece ends and the Chebyshev
     points, shape (pieces, degree + 3), for the stall check and the peaks.
     """
@@ -520,7 +544,7 @@ def _sign_changes(model, q, point, lo, hi, kind, degree, full_state=False):
     speeds, positive = np.take_along_axis(speeds, order, 1), np.take_along_axis(margin > 0, order, 1)
     row, j = np.nonzero(positive[:, 1:] != positive[:, :-1])
     roots = _bisect(model, q, point[row], speeds[row, j], speeds[row, j + 1], kind)
-    return point[row], roots, samples
+    return row, roots, samples
 
 
 def _dips_to_zero(model, p, speeds, accel, mid, half, nodes):
@@ -539,14 +563,24 @@ def _dips_to_zero(model, p, speeds, accel, mid, half, nodes):
     return np.any(~(model.state(critical, p)["acceleration"] > 0), axis=1)
 
 
-def _cut(point, lo, hi, cut_point, cut_speed):
-    """The contiguous intervals [lo, hi] of each point, split at the cuts."""
-    edge_point = np.concatenate([point, point, cut_point])
-    edge_speed = np.concatenate([lo, hi, cut_speed])
-    order = np.lexsort((edge_speed, edge_point))
-    edge_point, edge_speed = edge_point[order], edge_speed[order]
-    pair = (edge_point[1:] == edge_point[:-1]) & (edge_speed[1:] > edge_speed[:-1])
-    return edge_point[:-1][pair], edge_speed[:-1][pair], edge_speed[1:][pair]
+def _cut(point, lo, hi, row, cut):
+    """The intervals [lo, hi] split at the speeds ``cut``; cut k lies inside interval
+    ``row[k]``, and ``row`` is sorted, with the cuts of one interval increasing.
+
+    Returns (point, lo, hi) of the pieces, in the same order."""
+    counts = np.bincount(row, minlength=point.size)
+    start = np.cumsum(counts + 1) - (counts + 1)            # first piece of each interval
+    size = point.size + row.size
+    piece_lo = np.empty(size)
+    piece_lo[start] = lo
+    rank = np.arange(row.size) - (np.cumsum(counts) - counts)[row]
+    piece_lo[start[row] + 1 + rank] = cut
+    piece_hi = np.empty(size)
+    piece_hi[:-1] = piece_lo[1:]
+    piece_hi[start + counts] = hi                           # the last piece of each interval
+    piece_point = np.repeat(point, counts + 1)
+    keep = piece_hi > piece_lo
+    return piece_point[keep], piece_lo[keep], piece_hi[keep]
 
 
 def _solve_chunk(model, q, n, tol, max_time, rule):
@@ -574,9 +608,10 @@ def _solve_chunk(model, q, n, tol, max_time, rule):
     # Battery-cap switches in each table segment, then tyre-limit switches in each
     # piece where the cap binds or not throughout; the pieces' samples serve the
     # stall check and the peaks.
-    cap_point, cap_speed, _ = _sign_changes(model, q, point, lo, hi, "cap_margin", 2)
-    point, lo, hi = _cut(point, lo, hi, cap_point, cap_speed)
-    tyre_point, tyre_speed, s = _sign_changes(model, q, point, lo, hi, "traction_margin", 3, full_state=True)
+    cap_row, cap_speed, _ = _sign_changes(model, q, point, lo, hi, "cap_margin", 2)
+    point, lo, hi = _cut(point, lo, hi, cap_row, cap_speed)
+    tyre_row, tyre_speed, s = _sign_changes(model, q, point, lo, hi, "traction_margin", 3, full_state=True)
+    tyre_point = point[tyre_row]
     stalled = np.bincount(point, weights=np.any(~(s["acceleration"] > 0), axis=1), minlength=n) > 0
     np.maximum.at(peak_power, point, s["battery_power"].max(axis=1))
     if tyre_point.size:                            # the peak is often at a switch
@@ -590,8 +625,9 @@ def _solve_chunk(model, q, n, tol, max_time, rule):
     go = status == REACHED
 
     # Smooth segments: the pieces cut at the tyre-limit switches, for the points still going.
-    point, lo, hi = _cut(point[go[point]], lo[go[point]], hi[go[point]], tyre_point[go[tyre_point]],
-                         tyre_speed[go[tyre_point]])
+    point, lo, hi = _cut(point, lo, hi, tyre_row, tyre_speed)
+    mine = go[point]
+    point, lo, hi = point[mine], lo[mine], hi[mine]
 
     # Adaptive Gauss-Kronrod over all segments at once.
     nodes, kronrod, gauss = RULES[rule]
@@ -715,8 +751,8 @@ def zero_to_sixty_grid(si: dict, motor, *, tol: float = TOL, max_time: float = M
     the segmentation at the kinks and the quadrature.
 
     Not reaching 60 mph, in the order ``simulate_zero_to_sixty`` reports it:
-    a(0) <= 0 (``CANNOT_START``); a(V) <= 0 at a sample or node below 60 mph
-    or below the motor's speed limit, whichever is lower (``STALLS``); the
+    a(0) <= 0 (``CANNOT_START``); a(V) <= 0 anywhere below 60 mph or below the
+    motor's speed limit, whichever is lower (``STALLS``); the
     motor's speed limit is below 60 mph (``MOTOR_SPEED_LIMIT``); t_60 >
     ``max_time`` (``TOO_SLOW``). The stall check is exact (up to round-off):
     V a(V) is a cubic on each smooth segment, so a(V) > 0 at the segment's
@@ -730,8 +766,8 @@ def zero_to_sixty_grid(si: dict, motor, *, tol: float = TOL, max_time: float = M
     as in ``simulate_zero_to_sixty`` (a grid of speeds plus every table row
     and switch): the peak is usually at a table row, a switch or 60 mph.
 
-    Memory: the work arrays hold (segments x nodes) values per chunk, about
-    1000 x 10 x 7 doubles for the F-150's 9-row table at the defaults.
+    Memory: the work arrays hold (segments x nodes) values per chunk; the
+    F-150 (9-row motor table) peaks at ~10 MB per 1000-point chunk.
     """
     if not max_time > 0:
         raise ValueError(f"max_time must be positive, got {max_time!r}")

@@ -305,6 +305,7 @@ def sensitivity_values(inputs, spec: Sensitivity, progress=None):
         if kind == "dynamic":
             base = _dynamic_one(si, inputs.motor, output, {})
             for n in (n for n in spec.inputs if n in _dynamic_names()):
+                # the same integrator as the base value, so that an input without effect shows exactly 0 %
                 low = _dynamic_one(si, inputs.motor, output, {n: si[n] * (1 - spec.step)})
                 high = _dynamic_one(si, inputs.motor, output, {n: si[n] * (1 + spec.step)})
                 rows.append((n, base, low, high))

@@ -48,7 +48,10 @@ def registry():
     """The shared pint UnitRegistry (built once; building it costs ~0.3 s)."""
     import pint
 
-    return pint.UnitRegistry()
+    try:    # the parsed definitions are cached on disk: ~0.1 s less per process
+        return pint.UnitRegistry(cache_folder=":auto:")
+    except Exception:  # pragma: no cover - an unwritable cache folder
+        return pint.UnitRegistry()
 
 
 @dataclass(frozen=True)
