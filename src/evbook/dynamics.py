@@ -458,6 +458,22 @@ def acceleration(tractive_force, mass, gravity, grade, aerodynamic_drag, rolling
 # ---------------------------------------------------------------------------
 # The vehicle as the simulator sees it
 # ---------------------------------------------------------------------------
+def motor_table_arrays(motor):
+    """The motor table as float arrays (speed [rad/s], torque [N*m], efficiency [-]), checked.
+
+    Raises ValueError unless the speeds increase from 0 and every speed has one
+    torque and one efficiency.
+    """
+    speed = np.asarray(motor.speed, dtype=float)
+    torque = np.asarray(motor.torque, dtype=float)
+    eff = np.asarray(motor.efficiency, dtype=float)
+    if not (speed.ndim == 1 and speed.size >= 2 and speed.shape == torque.shape == eff.shape
+            and np.all(np.diff(speed) > 0) and speed[0] == 0.0):
+        raise ValueError("the motor table needs increasing speeds starting at 0 and one torque and "
+                         "efficiency per speed")
+    return speed, torque, eff
+
+
 @dataclass(frozen=True)
 class _Vehicle:
     mass: float
@@ -497,13 +513,7 @@ class _Vehicle:
                 f"rear-wheel drive needs wheelbase > friction coefficient * CG height "
                 f"({wheelbase:g} m <= {mu:g} * {h:g} m): the front wheels would lift before the "
                 f"rear tyres slip, and eq. 23 does not apply")
-        speed = np.asarray(motor.speed, dtype=float)
-        torque = np.asarray(motor.torque, dtype=float)
-        eff = np.asarray(motor.efficiency, dtype=float)
-        if not (speed.ndim == 1 and speed.size >= 2 and speed.shape == torque.shape == eff.shape
-                and np.all(np.diff(speed) > 0) and speed[0] == 0.0):
-            raise ValueError("the motor table needs increasing speeds starting at 0 and one torque and "
-                             "efficiency per speed")
+        speed, torque, eff = motor_table_arrays(motor)
         return cls(
             mass=float(mass), gravity=float(gravity), grade=float(si["environment_grade"]),
             air_density=float(si["environment_air_density"]), frontal_area=float(si["vehicle_frontal_area"]),

@@ -67,6 +67,7 @@ from .dynamics import (
     cg_to_front_axle,
     motor_efficiency,
     motor_max_torque,
+    motor_table_arrays,
     motor_speed,
     power_limited_force,
     traction_limit_front,
@@ -300,13 +301,7 @@ def _parameters(si, motor, overrides):
     axle = si["vehicle_driven_axle"]
     if axle not in ("rear", "front"):
         raise ValueError(f"vehicle_driven_axle must be 'rear' or 'front', got {axle!r}")
-    speed = np.asarray(motor.speed, dtype=float)
-    torque = np.asarray(motor.torque, dtype=float)
-    eff = np.asarray(motor.efficiency, dtype=float)
-    if not (speed.ndim == 1 and speed.size >= 2 and speed.shape == torque.shape == eff.shape
-            and np.all(np.diff(speed) > 0) and speed[0] == 0.0):
-        raise ValueError("the motor table needs increasing speeds starting at 0 and one torque and "
-                         "efficiency per speed")
+    speed, torque, eff = motor_table_arrays(motor)
 
     size = int(np.prod(shape))
     q = {name: float(si[name]) for name in GRID_INPUTS if name not in values}

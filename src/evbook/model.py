@@ -172,18 +172,22 @@ def fig2_sweep(si: dict, ranges: list) -> dict:
     return {"position": s, "battery_mass": mb, "specific_energy": dse}
 
 
+def _cruise_power(si: dict, speed, mass):
+    """Road-load power [W] at ``speed`` [m/s] for ``mass`` [kg] on environment.grade (eqs. 1-4)."""
+    g = si["environment_gravity"]
+    load = (roadload.aerodynamic_drag(si["environment_air_density"], speed, si["vehicle_drag_coefficient"],
+                                      si["vehicle_frontal_area"])
+            + roadload.rolling_resistance_force(si["vehicle_rolling_resistance_coefficient"], mass, g)
+            + roadload.grade_force(mass, g, si["environment_grade"]))
+    return roadload.road_load_power(load, speed)
+
+
 def fig3_sweep(si: dict) -> dict:
     """Fig. 3: motor (wheel) and battery power [kW] vs maximum cruise speed (eq. 4)."""
     s = sweep_positions(int(si["studies_fig3_points"]))
     lo, hi = si["studies_fig3_speed_min"], si["studies_fig3_speed_max"]
     v = lo + (hi - lo) * s
-    mass = energy.total_mass(si["vehicle_mass"], si["battery_mass"])
-    g = si["environment_gravity"]
-    load = (roadload.aerodynamic_drag(si["environment_air_density"], v, si["vehicle_drag_coefficient"],
-                                      si["vehicle_frontal_area"])
-            + roadload.rolling_resistance_force(si["vehicle_rolling_resistance_coefficient"], mass, g)
-            + roadload.grade_force(mass, g, si["environment_grade"]))
-    p = roadload.road_load_power(load, v) / 1000.0
+    p = _cruise_power(si, v, energy.total_mass(si["vehicle_mass"], si["battery_mass"])) / 1000.0
     return {"position": s, "speed": v, "motor_power": p, "battery_power": p / si["drivetrain_efficiency"]}
 
 
@@ -193,12 +197,6 @@ def fig4_sweep(si: dict) -> dict:
     lo, hi = si["studies_fig4_battery_mass_min"], si["studies_fig4_battery_mass_max"]
     mb = lo + (hi - lo) * s
     mass = energy.total_mass(si["vehicle_mass"], mb)
-    g = si["environment_gravity"]
-    v = si["requirements_cruise_speed"]
-    load = (roadload.aerodynamic_drag(si["environment_air_density"], v, si["vehicle_drag_coefficient"],
-                                      si["vehicle_frontal_area"])
-            + roadload.rolling_resistance_force(si["vehicle_rolling_resistance_coefficient"], mass, g)
-            + roadload.grade_force(mass, g, si["environment_grade"]))
-    p = roadload.road_load_power(load, v) / 1000.0
+    p = _cruise_power(si, si["requirements_cruise_speed"], mass) / 1000.0
     return {"position": s, "battery_mass": mb, "total_mass": mass, "motor_power": p,
             "battery_power": p / si["drivetrain_efficiency"]}
