@@ -160,3 +160,24 @@ def test_dynamic_sweep_without_motor_is_skipped_with_a_warning():
     inp = inputs_mod.loads(yaml.safe_dump(variant(motor=None)), "x.yaml")
     assert all(s.kind == "steady" for s in inp.studies.sweeps)
     assert any("needs the motor section" in w for w in inp.warnings)
+
+
+def test_progress_bar_appears_only_after_a_second(monkeypatch, capsys):
+    import time as time_mod
+
+    from evbook.build import Progress
+
+    clock = [100.0]
+    monkeypatch.setattr(time_mod, "perf_counter", lambda: clock[0])
+    with Progress(4, "studies", True) as tick:
+        tick(1)                       # 0 s elapsed: nothing drawn
+        assert capsys.readouterr().err == ""
+        clock[0] += 1.5               # past a second: the bar appears and follows
+        tick(1)
+        tick(2)
+    err = capsys.readouterr().err
+    assert "studies [" in err and " 50%" in err and "100%" in err and err.endswith("\n")
+    with Progress(4, "studies", False) as tick:      # not a terminal: never drawn
+        clock[0] += 5
+        tick(4)
+    assert capsys.readouterr().err == ""
