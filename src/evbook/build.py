@@ -67,17 +67,24 @@ def backup_path(out: Path) -> Path:
     return candidate
 
 
-def guard_existing(out: Path, inp, force: bool):
+def guard_existing(out: Path, inp, force: bool, data: bytes | None = None):
     """Refuse to replace a workbook whose inputs differ, unless ``force``.
 
-    Returns the backup path written with ``force`` (or None). An existing file
-    that is not a readable evbook workbook is never replaced without ``force``.
+    Returns the backup path written (or None). An existing file that is not a
+    readable evbook workbook is never replaced without ``force``. A workbook
+    with the same inputs but other content (sheets, notes or formulas an
+    engineer added) is replaced, but kept as a backup first; one identical to
+    the new build is replaced without a backup (nothing is lost).
     """
     import shutil
 
     from .readback import input_differences, read_inputs
 
     if not out.exists():
+        return None
+    if out.is_dir():
+        raise EvbookError(f"output {out} is a folder; give a workbook path ending in .xlsx")
+    if data is not None and out.read_bytes() == data:
         return None
     try:
         old = read_inputs(out)
@@ -86,8 +93,10 @@ def guard_existing(out: Path, inp, force: bool):
                   + (f" and {len(differences) - 8} more" if len(differences) > 8 else "")) if differences else None
     except EvbookError as exc:
         reason = f"it cannot be read back as an evbook workbook ({str(exc).splitlines()[0]})"
-    if reason is None:
-        return None                        # same inputs: rebuilding it is safe
+    if reason is None:                     # same inputs, other bytes: keep the old file beside
+        backup = backup_path(out)
+        shutil.copy2(out, backup)
+        return backup
     if not force:
         raise OverwriteRefused(f"{out} exists and {reason}; not replaced (use --force to replace it, keeping a "
                                f"backup, or -o for another file)")
@@ -180,14 +189,14 @@ def build_workbook(input_file=None, output=None, *, from_book=None, force=False,
         with Progress(work_units(inp), "studies", progress) as tick:
             studies = compute_studies(inp, tick)
     data, book = render(inp, results, dynamic, derived, studies)
-    backup = guard_existing(out, inp, force)
+    backup = guard_existing(out, inp, force, data)
     try:
         write_atomic(data, out)
     except OSError as exc:
         raise EvbookError(f"cannot write {out}: {exc.strerror or exc}") from None
     warnings = list(inp.warnings)
     if backup is not None:
-        warnings.append(f"replaced {out}, whose inputs differed; the old file is kept as {backup}")
+        warnings.append(f"replaced {out}; the previous file is kept as {backup}")
     if not results["range_feasible"]:
         warnings.append(f"requirements.range: {results['range_required_battery_mass']}; no battery mass reaches it")
     if dynamic is not None and not dynamic.run.reached:

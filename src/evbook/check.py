@@ -170,6 +170,8 @@ def _stale_inputs(wb, inputs) -> list:
 
 def check_workbook(path, engine: str = "formulas", rtol: float = 1e-9) -> CheckReport:
     """Check a workbook; see the module docstring. Raises UnreadableWorkbook (exit 2)."""
+    if not (rtol >= 0):
+        raise EvbookError(f"--rtol must be >= 0, got {rtol!r}")
     path = Path(path)
     wb = open_workbook(path)
     report = CheckReport(path, engine, rtol)
@@ -210,6 +212,11 @@ def check_workbook(path, engine: str = "formulas", rtol: float = 1e-9) -> CheckR
                                                     int(m.group(5) or m.group(3))):
             add(Finding("defined name", name, f"points to {ref[0]}!{ref[1]}{ref[2]}, evbook puts it at {expected}"))
     for cell in ref_formulas:
+        if cell in file_formulas and file_formulas[cell].replace(" ", "") != ref_formulas[cell].replace(" ", ""):
+            hint = " (a unit edited without a rebuild?)" if cell[0] == "Inputs" else ""
+            add(Finding("formula differs", where(cell),
+                        f"holds {file_formulas[cell]} where evbook writes {ref_formulas[cell]}{hint}"))
+    for cell in ref_formulas:
         if cell not in file_formulas:
             value = wb[cell[0]][cell[1]].value if cell[0] in wb.sheetnames else None
             add(Finding("overwritten formula", where(cell),
@@ -227,6 +234,15 @@ def check_workbook(path, engine: str = "formulas", rtol: float = 1e-9) -> CheckR
     else:
         raise EvbookError(f"unknown engine {engine!r} (formulas or libreoffice)")
 
+    # the workbook's own checks (input validity, unit edits, equation closure, staleness)
+    if "Checks" in wb.sheetnames:
+        ws_checks = wb["Checks"]
+        for cell in sorted(file_formulas):
+            if cell[0] != "Checks" or not cell[1].startswith("B"):
+                continue
+            if recalculated.get(cell) is False:
+                label = ws_checks[f"A{cell[1][1:]}"].value or ""
+                add(Finding("check FALSE", where(cell), f"{label}".rstrip()))
     report.stale = _stale_inputs(wb, inputs)
     if report.stale:
         add(Finding("stale dynamic results", "dynamic_results_stale",

@@ -30,7 +30,7 @@ def main():
 @click.argument("input_file", required=False, type=click.Path(dir_okay=False, path_type=Path))
 @click.option("--from", "from_book", type=click.Path(dir_okay=False, path_type=Path), default=None,
               help="Rebuild from the inputs as they stand in this (edited) workbook instead of a YAML file.")
-@click.option("-o", "--output", type=click.Path(dir_okay=False, path_type=Path), default=None,
+@click.option("-o", "--output", type=click.Path(path_type=Path), default=None,
               help="Workbook to write (default: output/<input name>.xlsx).")
 @click.option("--force", is_flag=True,
               help="Replace an existing workbook whose inputs differ, keeping it as <name>.backup.xlsx.")
@@ -51,7 +51,8 @@ def build(input_file: Path | None, from_book: Path | None, output: Path | None, 
 @click.argument("book", type=click.Path(dir_okay=False, path_type=Path))
 @click.option("--engine", type=click.Choice(["formulas", "libreoffice"]), default="formulas", show_default=True,
               help="Independent engine that recalculates every formula.")
-@click.option("--rtol", type=float, default=1e-9, show_default=True, help="Relative tolerance of the comparisons.")
+@click.option("--rtol", type=click.FloatRange(min=0), default=1e-9, show_default=True,
+              help="Relative tolerance of the comparisons.")
 def check(book: Path, engine: str, rtol: float):
     """Recalculate a workbook and compare it with its cached values and the Python model.
 
@@ -84,6 +85,8 @@ def export(book: Path, output: Path | None, force: bool):
         if output is None:
             click.echo(text, nl=False)
             return
+        if output.suffix.lower() not in (".yaml", ".yml"):
+            raise EvbookError(f"output {output}: an input file must end in .yaml or .yml")
         if output.exists() and not force:
             raise EvbookError(f"{output} exists; not replaced (use --force)")
         write_atomic(text.encode("utf-8"), output)

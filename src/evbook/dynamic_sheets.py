@@ -188,11 +188,12 @@ def write_dynamic(w, dyn: DynamicResults):
     row += 1
     status = "PASS" if reached and margin >= 0 else "FAIL"
     ws.write_string(row, 0, "Status", b.f_text)
-    b.formula(ws, row, 1, '=IF(AND(ISNUMBER(zero_to_sixty_margin),N(zero_to_sixty_margin)>=0),"PASS","FAIL")',
-              status, b.f_check)
+    b.formula(ws, row, 1, '=IF(dynamic_results_stale,"STALE",IF(AND(ISNUMBER(zero_to_sixty_margin),'
+                          'N(zero_to_sixty_margin)>=0),"PASS","FAIL"))', status, b.f_check)
     b.define("zero_to_sixty_status", SHEET_DYN, row, 1)
     ws.conditional_format(row, 1, row, 1, {"type": "cell", "criteria": "==", "value": '"PASS"', "format": b.f_ok})
     ws.conditional_format(row, 1, row, 1, {"type": "cell", "criteria": "==", "value": '"FAIL"', "format": b.f_bad})
+    ws.conditional_format(row, 1, row, 1, {"type": "cell", "criteria": "==", "value": '"STALE"', "format": b.f_bad})
     w.dyn_status = status
     row += 2
     ws.write_string(row, 0, "Paper, for comparison: 9.2 s at 140 kW with its (unpublished) Figure 6 motor.",

@@ -405,7 +405,13 @@ class FormulasModel:
 
     def __init__(self, path, circular=False):
         os.environ.setdefault("TQDM_DISABLE", "1")   # formulas draws a tqdm progress bar on stderr
+        import logging
+
         import formulas
+
+        # formulas logs a multi-line warning per formula it cannot load; the
+        # affected cells come back as errors and are reported one line each.
+        logging.getLogger("formulas").setLevel(logging.ERROR)
         from formulas.errors import FormulaError
 
         self.path = Path(path)

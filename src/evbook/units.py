@@ -111,6 +111,12 @@ def factor_to_si(unit: str, dimension: str):
             return float(q.to("dimensionless").magnitude), si_unit, True
         raise UnitProblem(
             f"unit '{unit}' is not an angle (use deg or rad) or a slope in %")
+    if dimension == "angular_speed" and q.dimensionality == ureg.get_dimensionality(want):
+        names = set(q.units._units) if hasattr(q.units, "_units") else set()
+        if not names & {"revolutions_per_minute", "revolution", "radian", "degree", "turn",
+                        "revolutions_per_second", "gradian"}:
+            raise UnitProblem(f"unit '{unit}' is ambiguous for a rotation speed (is a hertz a revolution or a "
+                              "radian per second?); use rpm, revolution/s or rad/s")
     if q.dimensionality != ureg.get_dimensionality(want):
         raise UnitProblem(
             f"unit '{unit}' is {_a(_describe(q.dimensionality))}, not {_a(dimension.replace('_', ' '))}"

@@ -154,11 +154,21 @@ def _si_formula(cell: str, item: InputItem) -> str:
     return f"={cell}*{item.factor!r}"
 
 
-def _validity_formula(name: str, f: Field) -> str:
-    """A TRUE/FALSE formula: the named SI value is within the field's bounds."""
+def _validity_formula(name: str, f: Field, unit_cell: str | None = None, unit: str = "") -> str:
+    """A TRUE/FALSE formula: the named SI value is within the field's bounds.
+
+    With ``unit_cell``, the unit cell must also still read ``unit``: the SI
+    formula's conversion factor was fixed at build time, so an edited unit
+    needs a rebuild (``evbook build --from``).
+    """
     if f.dimension == "choice":
         opts = ",".join(f'{name}="{c}"' for c in f.choices)
         return f"=OR({opts})"
+    if unit_cell is not None:
+        inner = _validity_formula(name, f)[1:]
+        quoted = unit.replace('"', '""')
+        return f'=AND({unit_cell}="{quoted}",{inner})'
+    
     conds = []
     if f.lower is not None:
         conds.append(f"{name}{'>' if f.lower_open else '>='}{f.lower!r}")
@@ -433,7 +443,8 @@ class Writer:
         ws.set_column("K:K", 9)
         ws.set_column("L:L", 30)
         headers = ["Vehicle requirement", "Target", "Unit", "Component requirement (defined name)", "Required",
-                   "Unit", "US units", "Unit", "Candidate", "Margin", "Status", "Candidate is"]
+                   "Unit", "US units", "Unit", "Candidate (unit of Required)", "Margin (unit of Required)", "Status",
+                   "Candidate is"]
         row = 3
         for col, h in enumerate(headers):
             ws.write_string(row, col, h, b.f_header)
@@ -565,11 +576,7 @@ class Writer:
         r["margin_time"] = (si["requirements_zero_to_sixty"] - run.time_to_60) if run.reached else "n/a"
         r["status_time"] = "PASS" if run.reached and r["margin_time"] >= 0 else "FAIL"
         r["cand_peak_battery_power"] = si["battery_max_power"] / 1000
-        r["margin_peak_battery_power"] = r["cand_peak_battery_power"] - r["req_peak_battery_power"]
-        r["status_peak_battery_power"] = "PASS" if r["margin_peak_battery_power"] >= -1e-9 else "FAIL"
         r["cand_peak_battery_current"] = si["battery_max_power"] / si["battery_voltage"]
-        r["margin_peak_battery_current"] = r["cand_peak_battery_current"] - r["req_peak_battery_current"]
-        r["status_peak_battery_current"] = "PASS" if r["margin_peak_battery_current"] >= -1e-9 else "FAIL"
         req = "0-60 mph time"
         return [
             (req, target, "req_zero_to_sixty_time", "Simulated 0-60 mph time (eqs. 17-23, Python)",
@@ -581,15 +588,11 @@ class Writer:
             (req, target, "req_peak_motor_torque", "Peak motor torque in the run", "=peak_motor_torque", "N*m",
              None, None, None, None, "the motor curve gives it"),
             (req, target, "req_peak_battery_power", "Peak battery power in the run", "=peak_battery_power", "kW",
-             (kw_hp, "hp"), ("=battery_max_power/1000", "cand_peak_battery_power"),
-             ("margin_peak_battery_power", "=req_cand_peak_battery_power-req_peak_battery_power"),
-             ("status_peak_battery_power", '=IF(req_margin_peak_battery_power>=-1E-9,"PASS","FAIL")'),
-             "battery.max_power (caps the motor)"),
+             (kw_hp, "hp"), ("=battery_max_power/1000", "cand_peak_battery_power"), None, None,
+             "battery.max_power: the run never exceeds it (it caps the motor torque)"),
             (req, target, "req_peak_battery_current", "Peak battery current at the pack voltage",
              "=peak_battery_current", "A", None,
-             ("=battery_max_power/battery_voltage", "cand_peak_battery_current"),
-             ("margin_peak_battery_current", "=req_cand_peak_battery_current-req_peak_battery_current"),
-             ("status_peak_battery_current", '=IF(req_margin_peak_battery_current>=-1E-9,"PASS","FAIL")'),
+             ("=battery_max_power/battery_voltage", "cand_peak_battery_current"), None, None,
              "battery.max_power / battery.voltage"),
         ]
 
@@ -752,10 +755,16 @@ class Writer:
         first = row
         checks = []
         for item in self.inputs.all_items():
-            checks.append((f"Input {item.field.key} is valid", _validity_formula(item.name, item.field),
-                           _validity_value(item), f"{item.field.key} {describe_bounds(item.field)}"
-                           if item.field.dimension != "choice" else
-                           f"{item.field.key} is one of {', '.join(item.field.choices)}"))
+            what = (f"{item.field.key} is one of {', '.join(item.field.choices)}" if item.field.dimension == "choice"
+                    else f"{item.field.key} {describe_bounds(item.field)}")
+            unit_cell = None
+            if item.unit and item.name in self.input_cells:
+                input_row, _ = self.input_cells[item.name]
+                unit_cell = f"{SHEET_INPUTS}!$D${input_row + 1}"
+                what += f"; its unit is still {item.unit} (a unit edit needs evbook build --from)"
+            checks.append((f"Input {item.field.key} is valid", _validity_formula(item.name, item.field, unit_cell,
+                                                                                  item.unit),
+                           _validity_value(item), what))
         d, eta, dse = self.si["requirements_range"], self.si["drivetrain_efficiency"], self.si["battery_specific_energy"]
         mb_req = r["required_battery_mass"]
         if r["range_feasible"] and mb_req > 0:
@@ -782,6 +791,10 @@ class Writer:
              "=(trip_energy<=available_energy)=(max_distance>=requirements_range)", bool(agree),
              "E <= E_T exactly when d_max >= d"),
         ]
+        if self.dynamic is not None:
+            checks.append(("Python-computed results are up to date with the inputs", "=NOT(dynamic_results_stale)",
+                           True, "FALSE after editing an input of the dynamic model: rerun evbook build --from "
+                                 "this file"))
         for label, formula, value, what in checks:
             ws.write_string(row, 0, label, b.f_text)
             b.formula(ws, row, 1, formula, value, b.f_check)
