@@ -115,6 +115,14 @@ def diff(old: Path, new: Path, rtol: float, fmt: str, max_rows: int | None):
     except EvbookError as exc:
         _fail(exc)
     click.echo(text, nl=not text.endswith("\n"))
+    from .engines import cached_values
+
+    for path in (old, new):
+        missing = sum(v is None for v in cached_values(path).values())
+        if missing:
+            click.echo(f"evbook: note: {path}: {missing} formula cells carry no cached value (saved without "
+                       "recalculation): they show as empty; recalculate it (open and save in Excel or LibreOffice) "
+                       "or compare evbook build --from copies", err=True)
     sys.exit(code)
 
 
