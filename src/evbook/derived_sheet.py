@@ -104,12 +104,7 @@ def write_derived(w, row: int) -> int:
                   else b.f_formula_gen)
         svalue = "PASS" if _num(mvalue) and mvalue >= 0 else "FAIL"
         b.formula(ws, row, 10, status_f.format(n=name, m=m_ref), svalue, b.f_check)
-        ws.conditional_format(row, 10, row, 10, {"type": "cell", "criteria": "==", "value": '"PASS"',
-                                                 "format": b.f_ok})
-        ws.conditional_format(row, 10, row, 10, {"type": "cell", "criteria": "==", "value": '"FAIL"',
-                                                 "format": b.f_bad})
-        ws.conditional_format(row, 10, row, 10, {"type": "cell", "criteria": "==", "value": '"STALE"',
-                                                 "format": b.f_bad})
+        b.colour_status(ws, row, 10)
         ws.write_string(row, 11, how, b.f_name)
         row += 1
     return _supplier_block(w, row + 1)

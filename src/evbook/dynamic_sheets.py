@@ -191,9 +191,7 @@ def write_dynamic(w, dyn: DynamicResults):
     b.formula(ws, row, 1, '=IF(dynamic_results_stale,"STALE",IF(AND(ISNUMBER(zero_to_sixty_margin),'
                           'N(zero_to_sixty_margin)>=0),"PASS","FAIL"))', status, b.f_check)
     b.define("zero_to_sixty_status", SHEET_DYN, row, 1)
-    ws.conditional_format(row, 1, row, 1, {"type": "cell", "criteria": "==", "value": '"PASS"', "format": b.f_ok})
-    ws.conditional_format(row, 1, row, 1, {"type": "cell", "criteria": "==", "value": '"FAIL"', "format": b.f_bad})
-    ws.conditional_format(row, 1, row, 1, {"type": "cell", "criteria": "==", "value": '"STALE"', "format": b.f_bad})
+    b.colour_status(ws, row, 1)
     w.dyn_status = status
     row += 2
     ws.write_string(row, 0, "Paper, for comparison: 9.2 s at 140 kW with its (unpublished) Figure 6 motor.",
@@ -248,10 +246,7 @@ def _simulated_with(w, row, stale_row):
     b.formula(ws, stale_row, 1, f"=OR({xl_rowcol_to_cell(first, 4)}:{xl_rowcol_to_cell(last, 4)})", False,
               b.f_check)
     b.define("dynamic_results_stale", SHEET_DYN, stale_row, 1)
-    ws.conditional_format(stale_row, 1, stale_row, 1, {"type": "cell", "criteria": "==", "value": "TRUE",
-                                                       "format": b.f_bad})
-    ws.conditional_format(stale_row, 1, stale_row, 1, {"type": "cell", "criteria": "==", "value": "FALSE",
-                                                       "format": b.f_ok})
+    b.colour_bool(ws, stale_row, 1, true_is_good=False)
     b.formula(ws, stale_row, 5, '=IF(dynamic_results_stale,"Inputs changed: rerun evbook build --from this '
               'file","Up to date with the inputs")', "Up to date with the inputs", b.f_name)
     return row

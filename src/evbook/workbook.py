@@ -127,6 +127,19 @@ class Book:
         ws.write_formula(row, col, formula, fmt, value)
         self.formula_count += 1
 
+    def colour_status(self, ws, r0, c0, r1=None, c1=None, good=('"PASS"',), bad=('"FAIL"', '"STALE"')):
+        """Green for the ``good`` values, red for the ``bad`` ones (conditional formats)."""
+        r1 = r0 if r1 is None else r1
+        c1 = c0 if c1 is None else c1
+        for values, fmt in ((good, self.f_ok), (bad, self.f_bad)):
+            for v in values:
+                ws.conditional_format(r0, c0, r1, c1, {"type": "cell", "criteria": "==", "value": v, "format": fmt})
+
+    def colour_bool(self, ws, r0, c0, r1=None, c1=None, true_is_good=True):
+        """Green/red for TRUE/FALSE cells (reversed with ``true_is_good=False``)."""
+        good, bad = ("TRUE",), ("FALSE",)
+        self.colour_status(ws, r0, c0, r1, c1, *((good, bad) if true_is_good else (bad, good)))
+
     def master_banner(self, ws, title: str, checks_value: bool):
         """Title row and the master check, at the top of every sheet; landscape, one page wide."""
         ws.set_landscape()
@@ -135,10 +148,7 @@ class Book:
         ws.write_string(0, 0, title, self.f_title)
         ws.write_string(1, 0, "Master check (all model checks):", self.f_name)
         self.formula(ws, 1, 1, "=checks_master", checks_value, self.f_check)
-        ws.conditional_format(1, 1, 1, 1, {"type": "cell", "criteria": "==", "value": "TRUE",
-                                           "format": self.f_ok})
-        ws.conditional_format(1, 1, 1, 1, {"type": "cell", "criteria": "==", "value": "FALSE",
-                                           "format": self.f_bad})
+        self.colour_bool(ws, 1, 1)
 
 
 # ---------------------------------------------------------------------------
@@ -545,10 +555,7 @@ class Writer:
                 sname, sformula = status
                 b.formula(ws, row, 10, sformula, r[sname], b.f_check)
                 b.define(f"req_{sname}", SHEET_REQ, row, 10)
-                ws.conditional_format(row, 10, row, 10, {"type": "cell", "criteria": "==", "value": '"PASS"',
-                                                         "format": b.f_ok})
-                ws.conditional_format(row, 10, row, 10, {"type": "cell", "criteria": "==", "value": '"FAIL"',
-                                                         "format": b.f_bad})
+                b.colour_status(ws, row, 10)
             ws.write_string(row, 11, cand_note, b.f_name)
             self.req_rows[name] = row
             row += 1
@@ -689,16 +696,8 @@ class Writer:
             b.formula(ws, row, 6, f"={p}/drivetrain_efficiency", sw["battery_power"][i], b.f_formula)
             row += 1
         last = row - 1
-        chart = b.wb.add_chart({"type": "scatter", "subtype": "straight_with_markers"})
-        chart.add_series({"name": "Motor power", "categories": [SHEET_SWEEPS, first, 2, last, 2],
-                          "values": [SHEET_SWEEPS, first, 4, last, 4]})
-        chart.add_series({"name": "Battery power", "categories": [SHEET_SWEEPS, first, 2, last, 2],
-                          "values": [SHEET_SWEEPS, first, 6, last, 6]})
-        chart.set_title({"name": "Fig. 3: Power vs maximum cruise speed"})
-        chart.set_x_axis({"name": "Maximum cruise speed [km/h]"})
-        chart.set_y_axis({"name": "Power [kW]"})
-        chart.set_size({"width": 620, "height": 380})
-        ws.insert_chart(first - 3, 8, chart)
+        self._power_chart(first, last, 2, (4, 6), "Fig. 3: Power vs maximum cruise speed",
+                          "Maximum cruise speed [km/h]", {})
         return max(row, first + 18)
 
     def _fig4(self, row):
@@ -730,17 +729,21 @@ class Writer:
                       b.f_formula)
             row += 1
         last = row - 1
-        chart = b.wb.add_chart({"type": "scatter", "subtype": "straight_with_markers"})
-        chart.add_series({"name": "Motor power", "categories": [SHEET_SWEEPS, first, 1, last, 1],
-                          "values": [SHEET_SWEEPS, first, 4, last, 4]})
-        chart.add_series({"name": "Battery power", "categories": [SHEET_SWEEPS, first, 1, last, 1],
-                          "values": [SHEET_SWEEPS, first, 5, last, 5]})
-        chart.set_title({"name": "Fig. 4: Power at the maximum cruise speed vs battery mass"})
-        chart.set_x_axis({"name": "Battery mass W_b [kg]"})
-        chart.set_y_axis({"name": "Power [kW]", "min": 0})
-        chart.set_size({"width": 620, "height": 380})
-        ws.insert_chart(first - 3, 8, chart)
+        self._power_chart(first, last, 1, (4, 5), "Fig. 4: Power at the maximum cruise speed vs battery mass",
+                          "Battery mass W_b [kg]", {"min": 0})
         return row
+
+    def _power_chart(self, first, last, x_col, y_cols, title, x_name, y_extra):
+        """Motor and battery power (columns ``y_cols``) against column ``x_col``, beside the table."""
+        chart = self.b.wb.add_chart({"type": "scatter", "subtype": "straight_with_markers"})
+        for name, col in zip(("Motor power", "Battery power"), y_cols):
+            chart.add_series({"name": name, "categories": [SHEET_SWEEPS, first, x_col, last, x_col],
+                              "values": [SHEET_SWEEPS, first, col, last, col]})
+        chart.set_title({"name": title})
+        chart.set_x_axis({"name": x_name})
+        chart.set_y_axis({"name": "Power [kW]", **y_extra})
+        chart.set_size({"width": 620, "height": 380})
+        self.ws_sweeps.insert_chart(first - 3, 8, chart)
 
     # ------------------------------------------------------------------ checks
     def write_checks(self):
@@ -801,17 +804,13 @@ class Writer:
             ws.write_string(row, 2, what, b.f_name)
             row += 1
         last = row - 1
-        ws.conditional_format(first, 1, last, 1, {"type": "cell", "criteria": "==", "value": "TRUE",
-                                                  "format": b.f_ok})
-        ws.conditional_format(first, 1, last, 1, {"type": "cell", "criteria": "==", "value": "FALSE",
-                                                  "format": b.f_bad})
+        b.colour_bool(ws, first, 1, last, 1)
         self.checks_value = all(c[2] for c in checks)
         ws.write_string(2, 0, "Master check: every check below is TRUE", b.f_subtitle)
         b.formula(ws, 2, 1, f"=AND({xl_rowcol_to_cell(first, 1)}:{xl_rowcol_to_cell(last, 1)})",
                   self.checks_value, b.f_check)
         b.define("checks_master", SHEET_CHECKS, 2, 1)
-        ws.conditional_format(2, 1, 2, 1, {"type": "cell", "criteria": "==", "value": "TRUE", "format": b.f_ok})
-        ws.conditional_format(2, 1, 2, 1, {"type": "cell", "criteria": "==", "value": "FALSE", "format": b.f_bad})
+        b.colour_bool(ws, 2, 1)
 
     # --------------------------------------------------------------------- key
     def write_key(self):
