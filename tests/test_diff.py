@@ -447,3 +447,27 @@ def test_golden_agrees_with_the_paper_and_hand_calculations():
     assert number("range_distance_bound") == pytest.approx(0.75 * 0.5e6 / (9.80665 * 0.015) / 1000, rel=1e-12)
     assert number("battery_mass") == pytest.approx(1000 * lb, rel=1e-15)
     assert g[("name", "checks_master")][1:] == ("bool", "TRUE")
+
+
+def test_units_from_the_names_sheet_are_shown(tmp_path):
+    """The Names sheet lists every defined name with its unit; diff prints it beside the values."""
+    import yaml as _yaml
+
+    from evbook.build import build_workbook
+
+    root = Path(__file__).resolve().parents[1]
+    data = _yaml.safe_load((root / "templates" / "f150.yaml").read_text())
+    a = tmp_path / "a.xlsx"
+    build_workbook(root / "templates" / "f150.yaml", a)
+    data["battery"]["mass"] = "1100 lb"
+    (tmp_path / "b.yaml").write_text(_yaml.safe_dump(data))
+    b = tmp_path / "b.xlsx"
+    build_workbook(tmp_path / "b.yaml", b)
+    text, code = run_diff(a, b)
+    line = next(ln for ln in text.splitlines() if ln.startswith("cruise_motor_power "))
+    assert code == 1 and " kW " in line                      # the contract unit of cruise_motor_power
+    line = next(ln for ln in text.splitlines() if ln.startswith("battery_mass "))
+    assert " kg " in line                                    # an input's SI cell
+    doc = json.loads(run_diff(a, b, fmt="json")[0])
+    units = {c["key"]: c["unit"] for c in doc["changes"]}
+    assert units["range_max_distance"] == "km" and units["cruise_battery_current"] == "A"

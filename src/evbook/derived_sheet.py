@@ -83,7 +83,7 @@ def write_derived(w, row: int) -> int:
             ws.write_number(row, 4, float(value), b.f_python)
         else:
             ws.write_string(row, 4, str(value), b.f_python_gen)
-        b.define(name, "Requirements", row, 4)
+        b.define(name, "Requirements", row, 4, unit=unit)
         ws.write_string(row, 5, unit, b.f_text)
         if us is not None:
             conv, us_unit = us

@@ -61,6 +61,7 @@ import datetime as _dt
 import io
 import json
 import math
+import re
 import sys
 import zipfile
 from collections.abc import Iterable
@@ -239,6 +240,8 @@ class Computed:
     label: str
     names: dict = field(default_factory=dict)
     cells: dict = field(default_factory=dict)
+    #: ``{name or "Sheet!D7": unit}`` from the workbook's Names sheet (empty for a snapshot)
+    units: dict = field(default_factory=dict)
 
 
 def _python_fill_rgb() -> str:
@@ -358,6 +361,7 @@ def _read(path, data: bytes) -> Computed:
             for r, c in _cells_of(ref):
                 out.names[f"{key}[{i}]"] = values.get((sheet, r, c), EMPTY)
                 i += 1
+    _read_units(out, values)
     for sheet, r, c, source in order:
         v = values.get((sheet, r, c), EMPTY) if source == "formula" else python_values[(sheet, r, c)]
         out.cells[(sheet, f"{get_column_letter(c)}{r}")] = (source, v)
@@ -520,6 +524,21 @@ def _check_rtol(rtol) -> float:
     return r
 
 
+def _read_units(out: Computed, values: dict) -> None:
+    """Units of the defined names (and of their cells) from the Names sheet, if any."""
+    from .workbook import SHEET_NAMES
+
+    r = 7
+    while (name := values.get((SHEET_NAMES, r, 1))) is not None:
+        ref, unit = values.get((SHEET_NAMES, r, 2)), values.get((SHEET_NAMES, r, 3))
+        if unit is not None and isinstance(unit.value, str):
+            out.units[str(name.value)] = unit.value
+            m = re.match(r"^'(.+)'!\$([A-Z]+)\$(\d+)$", str(ref.value) if ref is not None else "")
+            if m:
+                out.units[f"{m.group(1)}!{m.group(2)}{m.group(3)}"] = unit.value
+        r += 1
+
+
 def compare_computed(a: Computed, b: Computed, rtol=1e-9) -> Diff:
     """Compare two sets of computed values (`a` old, `b` new).
 
@@ -563,7 +582,7 @@ def compare_computed(a: Computed, b: Computed, rtol=1e-9) -> Diff:
             ch = _compare_values("cell", ref, old[1], new[1], rtol, old[0], new[0])
             if ch:
                 changes.append(ch)
-    return Diff(a.label, b.label, rtol, changes, len(name_keys), len(cell_keys))
+    return Diff(a.label, b.label, rtol, changes, len(name_keys), len(cell_keys), {**a.units, **b.units})
 
 
 @dataclass
@@ -588,6 +607,12 @@ class Diff:
     changes: list
     names_compared: int
     cells_compared: int
+    units: dict = field(default_factory=dict)
+
+    def unit_of(self, key: str) -> str:
+        """Unit of a name (``motor_speed[3]`` -> that of ``motor_speed``) or a named cell; '' if unknown."""
+        unit = self.units.get(key) or self.units.get(key.split("[", 1)[0]) or ""
+        return "" if unit in ("-", "text", "PASS/FAIL", "TRUE/FALSE") else unit
 
     @property
     def exit_code(self) -> int:
@@ -621,7 +646,13 @@ class Diff:
             Only the first `max_rows` changes (all by default).
         """
         shown = self.changes if max_rows is None else self.changes[:max_rows]
-        return [(ch.key, ch.label(), ch.old.show() if ch.old else "-", ch.new.show() if ch.new else "-",
+
+        def show(v, unit):
+            if v is None:
+                return "-"
+            text = v.show()
+            return f"{text} {unit}" if unit and v.type == "number" else text
+        return [(ch.key, ch.label(), show(ch.old, self.unit_of(ch.key)), show(ch.new, self.unit_of(ch.key)),
                  ch.show_relative()) for ch in shown]
 
     def _more(self, max_rows) -> str | None:
@@ -703,7 +734,8 @@ class Diff:
         doc = {"old": self.old, "new": self.new, "rtol": self.rtol if math.isfinite(self.rtol) else None,
                "changed": bool(self.changes),
                "compared": {"names": self.names_compared, "cells": self.cells_compared},
-               "counts": self.counts(), "changes": [ch.to_json() for ch in self.changes]}
+               "counts": self.counts(),
+               "changes": [{**ch.to_json(), "unit": self.unit_of(ch.key) or None} for ch in self.changes]}
         return json.dumps(doc, indent=1, ensure_ascii=False, allow_nan=False) + "\n"
 
 

@@ -76,7 +76,7 @@ def write_motor_inputs(w, row: int) -> int:
     row += 1
     if motor.description:
         ws.write_string(row, 0, motor.description, b.f_wrap)
-        b.define("motor_description", "Inputs", row, 0)
+        b.define("motor_description", "Inputs", row, 0, unit="text")
         ws.set_row(row, 45)
         row += 1
     heads = ["Row", "", f"Speed [{motor.speed_unit}]", f"Max torque [{motor.torque_unit}]", "Speed SI [rad/s]",
@@ -87,8 +87,8 @@ def write_motor_inputs(w, row: int) -> int:
     ws.write_string(row, 0, "units (as given)", b.f_name)
     ws.write_string(row, 2, motor.speed_unit, b.f_text)
     ws.write_string(row, 3, motor.torque_unit, b.f_text)
-    b.define("motor_speed_unit", "Inputs", row, 2)
-    b.define("motor_torque_unit", "Inputs", row, 3)
+    b.define("motor_speed_unit", "Inputs", row, 2, unit="text")
+    b.define("motor_torque_unit", "Inputs", row, 3, unit="text")
     ws.write_string(row, 6, "-", b.f_text)
     row += 1
     first = row
@@ -113,9 +113,9 @@ def write_motor_inputs(w, row: int) -> int:
     last = row - 1
     ws.write_comment(first, 2, "motor.curve: rows [speed, maximum torque, efficiency]; speeds increase from 0",
                      {"x_scale": 2})
-    b.define("motor_speed", "Inputs", first, 4, last)
-    b.define("motor_torque", "Inputs", first, 5, last)
-    b.define("motor_efficiency", "Inputs", first, 6, last)
+    b.define("motor_speed", "Inputs", first, 4, last, unit="rad/s")
+    b.define("motor_torque", "Inputs", first, 5, last, unit="N*m")
+    b.define("motor_efficiency", "Inputs", first, 6, last, unit="-")
     w.motor_rows = (first, last)
     return row
 
@@ -162,7 +162,7 @@ def write_dynamic(w, dyn: DynamicResults):
             ws.write_string(row, 1, value, b.f_python)
         else:
             ws.write_number(row, 1, float(value), b.f_python)
-        b.define(name, SHEET_DYN, row, 1)
+        b.define(name, SHEET_DYN, row, 1, unit=unit)
         ws.write_string(row, 2, unit, b.f_text)
         if us is not None:
             ws.write_number(row, 3, float(us[0]), b.f_python)
@@ -183,14 +183,14 @@ def write_dynamic(w, dyn: DynamicResults):
     ws.write_string(row, 0, "Margin (required - simulated)", b.f_text)
     b.formula(ws, row, 1, '=IF(ISNUMBER(zero_to_sixty_time),requirements_zero_to_sixty-zero_to_sixty_time,"n/a")',
               margin, b.f_formula if reached else b.f_formula_gen)
-    b.define("zero_to_sixty_margin", SHEET_DYN, row, 1)
+    b.define("zero_to_sixty_margin", SHEET_DYN, row, 1, unit="s")
     ws.write_string(row, 2, "s", b.f_text)
     row += 1
     status = "PASS" if reached and margin >= 0 else "FAIL"
     ws.write_string(row, 0, "Status", b.f_text)
     b.formula(ws, row, 1, '=IF(dynamic_results_stale,"STALE",IF(AND(ISNUMBER(zero_to_sixty_margin),'
                           'N(zero_to_sixty_margin)>=0),"PASS","FAIL"))', status, b.f_check)
-    b.define("zero_to_sixty_status", SHEET_DYN, row, 1)
+    b.define("zero_to_sixty_status", SHEET_DYN, row, 1, unit="PASS/FAIL")
     b.colour_status(ws, row, 1)
     w.dyn_status = status
     row += 2
@@ -245,7 +245,7 @@ def _simulated_with(w, row, stale_row):
     ws.conditional_format(first, 4, last, 4, {"type": "cell", "criteria": "==", "value": "TRUE", "format": b.f_bad})
     b.formula(ws, stale_row, 1, f"=OR({xl_rowcol_to_cell(first, 4)}:{xl_rowcol_to_cell(last, 4)})", False,
               b.f_check)
-    b.define("dynamic_results_stale", SHEET_DYN, stale_row, 1)
+    b.define("dynamic_results_stale", SHEET_DYN, stale_row, 1, unit="TRUE/FALSE")
     b.colour_bool(ws, stale_row, 1, true_is_good=False)
     b.formula(ws, stale_row, 5, '=IF(dynamic_results_stale,"Inputs changed: rerun evbook build --from this '
               'file","Up to date with the inputs")', "Up to date with the inputs", b.f_name)

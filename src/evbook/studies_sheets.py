@@ -74,7 +74,7 @@ def write_definitions(w, row: int) -> int:
             ws.write_number(row, 2, value, b.f_input)
         ws.write_string(row, 3, unit, b.f_text)
         ws.write_string(row, 6, name, b.f_name)
-        b.define(name, "Inputs", row, 2)
+        b.define(name, "Inputs", row, 2, unit=unit or ("text" if isinstance(value, str) else "-"))
         row += 1
 
     for k, sweep in enumerate(specs.sweeps, start=1):

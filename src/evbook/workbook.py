@@ -38,6 +38,7 @@ SHEET_CALC = "SteadyState"
 SHEET_REQ = "Requirements"
 SHEET_SWEEPS = "Sweeps"
 SHEET_CHECKS = "Checks"
+SHEET_NAMES = "Names"
 
 COLOURS = {
     "input_fill": "#FFF2CC", "input_font": "#0000FF",
@@ -71,6 +72,7 @@ class Book:
 
     wb: xlsxwriter.Workbook
     names: dict = field(default_factory=dict)       # defined name -> "'Sheet'!$D$5"
+    units: dict = field(default_factory=dict)       # defined name -> unit of its value
     formula_count: int = 0
 
     def __post_init__(self):
@@ -104,8 +106,8 @@ class Book:
         self.f_fail_box = f({"font_color": "#9C0006", "bold": True, "border": 2, "border_color": "#9C0006"})
 
     # -- names -----------------------------------------------------------------
-    def define(self, name: str, sheet: str, row: int, col: int, last_row: int | None = None):
-        """Define ``name`` for a cell (or a column range down to ``last_row``)."""
+    def define(self, name: str, sheet: str, row: int, col: int, last_row: int | None = None, unit: str = "-"):
+        """Define ``name`` for a cell (or a column range down to ``last_row``), with the unit of its value."""
         ref = f"'{sheet}'!{xl_rowcol_to_cell(row, col, True, True)}"
         if last_row is not None:
             ref += f":{xl_rowcol_to_cell(last_row, col, True, True)}"
@@ -117,6 +119,7 @@ class Book:
         if ok == -1:
             raise WorkbookError(f"invalid defined name {name!r}")
         self.names[name] = ref
+        self.units[name] = unit
 
     def formula(self, ws, row, col, formula: str, value, fmt=None):
         """Write a formula with its Python-computed cached value."""
@@ -334,7 +337,7 @@ class Writer:
         ws.write_string(row, 5, item.si_unit, b.f_text)
         ws.write_string(row, 6, f"{f.key}  =  {item.name}", b.f_name)
         ws.write_string(row, 7, f.source, b.f_text)
-        b.define(item.name, SHEET_INPUTS, row, 4)
+        b.define(item.name, SHEET_INPUTS, row, 4, unit=item.si_unit)
         self.input_cells[item.name] = (row, 2)
 
     # ----------------------------------------------------------- steady state
@@ -368,7 +371,7 @@ class Writer:
                 ws.write_string(row, 5, name, b.f_name)
                 if note:
                     ws.write_string(row, 6, note, b.f_text)
-                b.define(name, SHEET_CALC, row, 3)
+                b.define(name, SHEET_CALC, row, 3, unit=unit)
                 row += 1
             row += 1
 
@@ -525,7 +528,7 @@ class Writer:
             value = r[name]
             fmt = b.f_output if isinstance(value, float) else b.f_formula_gen
             b.formula(ws, row, 4, formula, value, fmt)
-            b.define(name, SHEET_REQ, row, 4)
+            b.define(name, SHEET_REQ, row, 4, unit=unit)
             ws.write_string(row, 5, unit, b.f_text)
             if us is not None:
                 conv, us_unit = us
@@ -545,16 +548,16 @@ class Writer:
                 cvalue = r[cname] if cname else self.si["requirements_range"] / 1000
                 b.formula(ws, row, 8, cformula, cvalue, b.f_formula)
                 if cname:
-                    b.define(f"req_{cname}", SHEET_REQ, row, 8)
+                    b.define(f"req_{cname}", SHEET_REQ, row, 8, unit=unit)
             if margin is not None:
                 mname, mformula = margin
                 b.formula(ws, row, 9, mformula, r[mname], b.f_formula if isinstance(r[mname], float)
                           else b.f_formula_gen)
-                b.define(f"req_{mname}", SHEET_REQ, row, 9)
+                b.define(f"req_{mname}", SHEET_REQ, row, 9, unit=unit)
             if status is not None:
                 sname, sformula = status
                 b.formula(ws, row, 10, sformula, r[sname], b.f_check)
-                b.define(f"req_{sname}", SHEET_REQ, row, 10)
+                b.define(f"req_{sname}", SHEET_REQ, row, 10, unit="PASS/FAIL")
                 b.colour_status(ws, row, 10)
             ws.write_string(row, 11, cand_note, b.f_name)
             self.req_rows[name] = row
@@ -809,7 +812,7 @@ class Writer:
         ws.write_string(2, 0, "Master check: every check below is TRUE", b.f_subtitle)
         b.formula(ws, 2, 1, f"=AND({xl_rowcol_to_cell(first, 1)}:{xl_rowcol_to_cell(last, 1)})",
                   self.checks_value, b.f_check)
-        b.define("checks_master", SHEET_CHECKS, 2, 1)
+        b.define("checks_master", SHEET_CHECKS, 2, 1, unit="TRUE/FALSE")
         b.colour_bool(ws, 2, 1)
 
     # --------------------------------------------------------------------- key
@@ -819,12 +822,12 @@ class Writer:
         ws.set_column("B:B", 100)
         ws.write_string(3, 0, "Vehicle", b.f_subtitle)
         ws.write_string(3, 1, self.inputs.name, b.f_input_text)
-        b.define("evbook_name", SHEET_KEY, 3, 1)
+        b.define("evbook_name", SHEET_KEY, 3, 1, unit="text")
         row = 4
         if self.inputs.notes:
             ws.write_string(row, 0, "Notes", b.f_subtitle)
             ws.write_string(row, 1, self.inputs.notes, b.f_wrap)
-            b.define("evbook_notes", SHEET_KEY, row, 1)
+            b.define("evbook_notes", SHEET_KEY, row, 1, unit="text")
             ws.set_row(row, 15 * (1 + len(self.inputs.notes) // 95))
             row += 1
         ws.write_string(row, 0, "Built from", b.f_subtitle)
@@ -847,6 +850,7 @@ class Writer:
             (SHEET_CHECKS, "Input validity and equation closure checks; the master check"),
         ]
         sheets += list(getattr(self, "extra_sheets", []))
+        sheets.append((SHEET_NAMES, "Every defined name, the cell it refers to and the unit of its value"))
         for name, what in sheets:
             ws.write_url(row, 0, f"internal:'{name}'!A1", string=name)
             ws.write_string(row, 1, what, b.f_text)
@@ -886,6 +890,24 @@ class Writer:
             ws.write_string(row, 1, line, b.f_wrap)
             ws.set_row(row, 15 * (1 + len(line) // 95))
             row += 1
+
+    def write_names(self):
+        """The Names sheet: every defined name, the cell it refers to and the unit of its value."""
+        b = self.b
+        ws = b.wb.add_worksheet(SHEET_NAMES)
+        ws.set_column("A:A", 42)
+        ws.set_column("B:B", 30)
+        ws.set_column("C:C", 14)
+        ws.write_string(3, 0, "Every defined name of this workbook (inputs: the SI cell; outputs: the contract names "
+                              "of the README). evbook diff shows these units.", b.f_name)
+        for col, h in enumerate(["Defined name", "Refers to", "Unit"]):
+            ws.write_string(5, col, h, b.f_header)
+        for i, name in enumerate(sorted(b.names)):
+            ws.write_string(6 + i, 0, name, b.f_text)
+            ws.write_string(6 + i, 1, b.names[name], b.f_text)
+            ws.write_string(6 + i, 2, b.units.get(name, "-"), b.f_text)
+        self.extra_titles[ws] = "Defined names and their units"
+        self.names_sheet = ws
 
     def write_banners(self):
         titles = {
@@ -939,6 +961,7 @@ def render(inputs: Inputs, results: dict | None = None, dynamic=None, derived=No
         if inputs.studies.sensitivity:
             write_sensitivity(w, studies)
     w.write_key()
+    w.write_names()
     w.write_banners()
     wb.close()
     return buf.getvalue(), book
