@@ -7,14 +7,6 @@ import pytest
 from vehicles import VEHICLES, variant, write_yaml
 
 
-@pytest.fixture
-def tmp_yaml(tmp_path):
-    """Write variant data to a YAML file in tmp_path and return its path."""
-    def make(data: dict, name: str = "vehicle.yaml") -> Path:
-        return write_yaml(tmp_path / name, data)
-    return make
-
-
 @pytest.fixture(scope="session")
 def built_books(tmp_path_factory):
     """Every vehicle of VEHICLES built once: {key: (yaml path, xlsx path)}."""

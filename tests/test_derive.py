@@ -19,7 +19,8 @@ from numpy.testing import assert_allclose
 
 from evbook import derive
 from evbook.dynamics import simulate_zero_to_sixty
-from evbook.inputs import MotorCurve, load
+from evbook.inputs import load
+from vehicles import flat_motor
 
 ROOT = Path(__file__).resolve().parents[1]
 V60 = 60 * 0.44704                       # m/s, exact
@@ -45,11 +46,6 @@ def t60(si, motor):
 def scale_torque(motor, factor):
     """The motor with its torque column times ``factor`` (own code, not derive's)."""
     return dataclasses.replace(motor, rows=tuple((w, t * factor, e) for w, t, e in motor.rows))
-
-
-def flat_motor(torque, efficiency, top_speed):
-    """Constant torque [N*m] and efficiency up to ``top_speed`` [rad/s]."""
-    return MotorCurve("rad/s", "N*m", 1.0, 1.0, ((0.0, torque, efficiency), (top_speed, torque, efficiency)))
 
 
 # Own implementation of the steady force balance, from the paper's equations.

@@ -26,7 +26,6 @@ from evbook.diff import (
     Value,
     compare_computed,
     diff_snapshot,
-    diff_workbooks,
     main,
     parse_snapshot,
     read_computed,

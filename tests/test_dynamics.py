@@ -38,6 +38,7 @@ from evbook.dynamics import (
 )
 from evbook.errors import EvbookError, SimulationError
 from evbook.inputs import MotorCurve, load
+from vehicles import bare, flat_motor
 
 ROOT = Path(__file__).resolve().parents[1]
 V60 = 60 * 0.44704                 # m/s, exact
@@ -47,20 +48,6 @@ V60 = 60 * 0.44704                 # m/s, exact
 def f150():
     inputs = load(ROOT / "templates" / "f150.yaml")
     return inputs.si, inputs.motor
-
-
-def flat_motor(torque, efficiency=0.9, top_speed=2000.0):
-    """A motor with constant torque [N*m] up to ``top_speed`` [rad/s]."""
-    return MotorCurve("rad/s", "N*m", 1.0, 1.0, ((0.0, torque, efficiency), (top_speed, torque, efficiency)))
-
-
-def bare(si, **changes):
-    """The template with no aerodynamics, no rolling resistance, flat road, huge battery power."""
-    out = dict(si)
-    out.update(vehicle_drag_coefficient=0.0, vehicle_lift_coefficient=0.0,
-               vehicle_rolling_resistance_coefficient=0.0, environment_grade=0.0, battery_max_power=1e12)
-    out.update(changes)
-    return out
 
 
 # =============================================================================

@@ -12,7 +12,7 @@ from evbook import inputs as inputs_mod
 from evbook.cli import main
 from evbook.engines import FormulasModel, defined_names
 from evbook.errors import InputError
-from vehicles import ROOT, TEMPLATE, template_data, variant, write_yaml
+from vehicles import ROOT, TEMPLATE, template_data
 
 import yaml
 

@@ -60,3 +60,19 @@ VEHICLES = {
 }
 
 
+
+
+def flat_motor(torque, efficiency=0.9, top_speed=2000.0):
+    """A motor with constant torque [N*m] and efficiency up to ``top_speed`` [rad/s]."""
+    from evbook.inputs import MotorCurve
+
+    return MotorCurve("rad/s", "N*m", 1.0, 1.0, ((0.0, torque, efficiency), (top_speed, torque, efficiency)))
+
+
+def bare(si, **changes):
+    """SI inputs with no aerodynamics, no rolling resistance, a flat road and a huge battery power."""
+    out = dict(si)
+    out.update(vehicle_drag_coefficient=0.0, vehicle_lift_coefficient=0.0,
+               vehicle_rolling_resistance_coefficient=0.0, environment_grade=0.0, battery_max_power=1e12)
+    out.update(changes)
+    return out

@@ -140,6 +140,47 @@ class Progress:
         return False
 
 
+@dataclass
+class Models:
+    """Everything a workbook shows, computed from validated inputs by :func:`compute_models`."""
+
+    results: dict                 # steady state (model.steady_state)
+    dynamic: object = None        # dynamic_sheets.DynamicResults, with a motor
+    derived: object = None        # derive.DerivedRequirements, with a motor
+    studies: object = None        # studies_sheets.StudyResults, with studies
+
+
+def compute_models(inp, progress=None) -> Models:
+    """Run the steady-state, dynamic, derived-requirement and study models (shared by build and check).
+
+    Raises InputError for input combinations the loader cannot judge alone
+    (a non-positive trip road load, a contradictory dynamic vehicle).
+    """
+    results = model.steady_state(inp.si)
+    if not results["range_road_load"] > 0:
+        raise InputError("requirements.average_grade",
+                         f"the trip descends so steeply that its road load is {results['range_road_load']:.0f} N "
+                         "at the range speed; the range model (eqs. 6-16) needs a positive road load",
+                         line=inp.items["requirements_average_grade"].line, source=inp.source)
+    models = Models(results)
+    if inp.motor is not None:
+        from .derive import derive_requirements
+        from .dynamic_sheets import compute
+
+        try:
+            models.dynamic = compute(inp)
+        except ValueError as exc:      # contradictory inputs the loader cannot see alone
+            raise InputError("vehicle", str(exc), source=inp.source) from None
+        models.derived = derive_requirements(inp.si, inp.motor)
+    if inp.studies is not None and (inp.studies.sweeps or inp.studies.sensitivity):
+        from .studies_sheets import compute as compute_studies
+        from .studies_sheets import work_units
+
+        with Progress(work_units(inp), "studies", progress) as tick:
+            models.studies = compute_studies(inp, tick)
+    return models
+
+
 def build_workbook(input_file=None, output=None, *, from_book=None, force=False, progress=None) -> BuildReport:
     """Load the inputs (a YAML file, or an edited workbook), compute the models, write the workbook.
 
@@ -162,33 +203,9 @@ def build_workbook(input_file=None, output=None, *, from_book=None, force=False,
     out = Path(output) if output is not None else default_output(source)
     if out.suffix.lower() != ".xlsx":
         raise EvbookError(f"output {out}: the workbook must end in .xlsx")
-    results = model.steady_state(inp.si)
-    if not results["range_road_load"] > 0:
-        raise InputError("requirements.average_grade",
-                         f"the trip descends so steeply that its road load is {results['range_road_load']:.0f} N "
-                         "at the range speed; the range model (eqs. 6-16) needs a positive road load",
-                         line=inp.items["requirements_average_grade"].line, source=inp.source)
-    dynamic = None
-    if inp.motor is not None:
-        from .dynamic_sheets import compute
-
-        try:
-            dynamic = compute(inp)
-        except ValueError as exc:      # contradictory inputs the loader cannot see alone
-            raise InputError("vehicle", str(exc), source=inp.source) from None
-    derived = None
-    if dynamic is not None:
-        from .derive import derive_requirements
-
-        derived = derive_requirements(inp.si, inp.motor)
-    studies = None
-    if inp.studies is not None and (inp.studies.sweeps or inp.studies.sensitivity):
-        from .studies_sheets import compute as compute_studies
-        from .studies_sheets import work_units
-
-        with Progress(work_units(inp), "studies", progress) as tick:
-            studies = compute_studies(inp, tick)
-    data, book = render(inp, results, dynamic, derived, studies)
+    models = compute_models(inp, progress)
+    results, dynamic = models.results, models.dynamic
+    data, book = render(inp, results, dynamic, models.derived, models.studies)
     backup = guard_existing(out, inp, force, data)
     try:
         write_atomic(data, out)

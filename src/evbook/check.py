@@ -17,13 +17,12 @@ simulation.
 
 from __future__ import annotations
 
-import io
 import re
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from . import engines, model
+from . import engines
 from .errors import EvbookError, InputError
 from .readback import name_ref, open_workbook, read_inputs
 
@@ -73,24 +72,18 @@ def _fmt(v):
 
 
 def _reference(inputs):
-    """The workbook evbook would build from ``inputs``: (openpyxl formula book, cached values, dynamic)."""
-    import openpyxl
-
+    """The workbook evbook would build from ``inputs``: (models, formula cells, cached values, names)."""
+    from .build import compute_models
     from .workbook import render
 
-    dynamic = None
-    if inputs.motor is not None:
-        from .dynamic_sheets import compute
-
-        dynamic = compute(inputs)
-    data, book = render(inputs, model.steady_state(inputs.si), dynamic)
+    models = compute_models(inputs)
+    data, book = render(inputs, models.results, models.dynamic, models.derived, models.studies)
     with tempfile.TemporaryDirectory() as tmp:
         ref = Path(tmp) / "reference.xlsx"
         ref.write_bytes(data)
         cached = engines.cached_values(ref)
         formulas = engines.formula_cells(ref)
-    wb = openpyxl.load_workbook(io.BytesIO(data))
-    return wb, formulas, cached, book.names
+    return models, formulas, cached, book.names
 
 
 def _names_by_cell(names: dict) -> dict:
@@ -187,10 +180,10 @@ def check_workbook(path, engine: str = "formulas", rtol: float = 1e-9) -> CheckR
     # 2. reference from the Python model
     file_formulas = engines.formula_cells(path)
     cached = engines.cached_values(path)
-    ref_formulas, ref_cached, ref_names = {}, {}, {}
+    ref_formulas, ref_cached, ref_names, models = {}, {}, {}, None
     if inputs is not None:
         try:
-            _, ref_formulas, ref_cached, ref_names = _reference(inputs)
+            models, ref_formulas, ref_cached, ref_names = _reference(inputs)
         except EvbookError as exc:
             add(Finding("model", "inputs", str(exc)))
     names_of = _names_by_cell(ref_names)
@@ -265,16 +258,13 @@ def check_workbook(path, engine: str = "formulas", rtol: float = 1e-9) -> CheckR
                 add(Finding("python", where(cell), f"Python model gives {_fmt(ref_cached[cell])}, "
                                                    f"{engine} gives {_fmt(value)}"))
     # Python-computed constants (dynamic results) vs a fresh simulation, when not stale
-    if inputs is not None and inputs.motor is not None and not report.stale and ref_cached:
-        _compare_python_cells(wb, path, inputs, ref_names, rtol, add)
+    if models is not None and models.dynamic is not None and not report.stale:
+        _compare_python_cells(wb, models.dynamic, rtol, add)
     return report
 
 
-def _compare_python_cells(wb, path, inputs, ref_names, rtol, add):
-    """The Python-computed summary on the Dynamic sheet vs a fresh simulation."""
-    from .dynamic_sheets import compute
-
-    dyn = compute(inputs)
+def _compare_python_cells(wb, dyn, rtol, add):
+    """The Python-computed summary on the Dynamic sheet vs a fresh simulation ``dyn``."""
     run = dyn.run
     expected = {
         "zero_to_sixty_time": dyn.time_text,

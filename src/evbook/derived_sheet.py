@@ -45,33 +45,33 @@ def write_derived(w, row: int) -> int:
         ("0-60 mph time", t60, "zero_to_sixty_required_battery_power", "Minimum battery power for the target",
          value_or_text(dd["zero_to_sixty_required_battery_power"], 1e-3, dd["zero_to_sixty_required_battery_power_text"]),
          "kW", ("/" + repr(model.W_PER_HP / 1000), "hp"),
-         "=battery_max_power/1000", "=IF(ISNUMBER({n}),{c}-{n},\"n/a\")",
+         ("=battery_max_power/1000", si["battery_max_power"] / 1000), "=IF(ISNUMBER({n}),{c}-{n},\"n/a\")",
          '=IF(dynamic_results_stale,"STALE",IF(AND(ISNUMBER({n}),N({m})>=0),"PASS","FAIL"))', dd["zero_to_sixty_required_battery_power_text"]),
         ("0-60 mph time", t60, "zero_to_sixty_required_torque_scale", "Minimum factor on the motor's torque column",
          value_or_text(dd["zero_to_sixty_required_torque_scale"], 1.0, dd["zero_to_sixty_required_torque_scale_text"]),
-         "-", None, "=1", "=IF(ISNUMBER({n}),{c}-{n},\"n/a\")",
+         "-", None, ("=1", 1.0), "=IF(ISNUMBER({n}),{c}-{n},\"n/a\")",
          '=IF(dynamic_results_stale,"STALE",IF(AND(ISNUMBER({n}),N({m})>=0),"PASS","FAIL"))', dd["zero_to_sixty_required_torque_scale_text"]),
         ("0-60 mph time and cruise speed", t60, "gear_ratio_min", "Smallest gear ratio meeting the 0-60 target",
          value_or_text(dd["gear_ratio_min"], 1.0, dd["gear_ratio_window_text"]), "-", None,
-         "=drivetrain_gear_ratio", "=IF(ISNUMBER({n}),{c}-{n},\"n/a\")",
+         ("=drivetrain_gear_ratio", si["drivetrain_gear_ratio"]), "=IF(ISNUMBER({n}),{c}-{n},\"n/a\")",
          '=IF(dynamic_results_stale,"STALE",IF(AND(ISNUMBER({n}),N({m})>=0),"PASS","FAIL"))', dd["gear_ratio_window_text"]),
         ("0-60 mph time and cruise speed", cruise, "gear_ratio_max",
          "Largest gear ratio (0-60 target, motor speed limit at cruise)",
          value_or_text(dd["gear_ratio_max"], 1.0, dd["gear_ratio_window_text"]), "-", None,
-         "=drivetrain_gear_ratio", "=IF(ISNUMBER({n}),{n}-{c},\"n/a\")",
+         ("=drivetrain_gear_ratio", si["drivetrain_gear_ratio"]), "=IF(ISNUMBER({n}),{n}-{c},\"n/a\")",
          '=IF(dynamic_results_stale,"STALE",IF(AND(ISNUMBER({n}),N({m})>=0),"PASS","FAIL"))', dd["gear_ratio_window_text"]),
         ("Maximum cruise speed", cruise, "top_speed", "Top speed (tractive force = road load, or motor speed limit)",
          value_or_text(dd["top_speed"], 3.6, "n/a"), "km/h", ("/" + repr(model.MPS_PER_MPH * 3.6), "mph"),
-         "=requirements_cruise_speed*3.6", "=IF(ISNUMBER({n}),{n}-{c},\"n/a\")",
+         cruise[:2], "=IF(ISNUMBER({n}),{n}-{c},\"n/a\")",
          '=IF(dynamic_results_stale,"STALE",IF(AND(ISNUMBER({n}),N({m})>=0),"PASS","FAIL"))', f"limited by {dd['top_speed_limited_by']}"),
         ("Gradeability at requirements.grade_speed", grade, "max_grade_at_speed",
          f"Steepest grade held at {si['requirements_grade_speed'] * 3.6:.0f} km/h",
          value_or_text(dd["max_grade_at_speed"], 1.0, "n/a"), "%", None,
-         "=TAN(requirements_grade)*100", "=IF(ISNUMBER({n}),{n}-{c},\"n/a\")",
+         grade[:2], "=IF(ISNUMBER({n}),{n}-{c},\"n/a\")",
          '=IF(dynamic_results_stale,"STALE",IF(AND(ISNUMBER({n}),N({m})>=0),"PASS","FAIL"))', f"limited by {dd['max_grade_at_speed_limited_by']}"),
         ("Gradeability from rest", grade, "max_start_grade", "Steepest grade to start on from rest",
          value_or_text(dd["max_start_grade"], 1.0, "n/a"), "%", None,
-         "=TAN(requirements_grade)*100", "=IF(ISNUMBER({n}),{n}-{c},\"n/a\")",
+         grade[:2], "=IF(ISNUMBER({n}),{n}-{c},\"n/a\")",
          '=IF(dynamic_results_stale,"STALE",IF(AND(ISNUMBER({n}),N({m})>=0),"PASS","FAIL"))', f"limited by {dd['max_start_grade_limited_by']}"),
     ]
     for req, target, name, label, value, unit, us, cand, margin_f, status_f, how in rows:
@@ -91,8 +91,7 @@ def write_derived(w, row: int) -> int:
             b.formula(ws, row, 6, f'=IF(ISNUMBER({name}),{name}{conv},"n/a")', us_val,
                       b.f_output if _num(us_val) else b.f_formula_gen)
             ws.write_string(row, 7, us_unit, b.f_text)
-        cformula = cand
-        cvalue = _eval_candidate(cformula, si)
+        cformula, cvalue = cand
         b.formula(ws, row, 8, cformula, cvalue, b.f_formula)
         c_ref = f"I{row + 1}"
         m_ref = f"J{row + 1}"
@@ -108,18 +107,6 @@ def write_derived(w, row: int) -> int:
         ws.write_string(row, 11, how, b.f_name)
         row += 1
     return _supplier_block(w, row + 1)
-
-
-def _eval_candidate(formula, si):
-    f = formula.lstrip("=")
-    table = {
-        "battery_max_power/1000": si["battery_max_power"] / 1000,
-        "1": 1.0,
-        "drivetrain_gear_ratio": si["drivetrain_gear_ratio"],
-        "requirements_cruise_speed*3.6": si["requirements_cruise_speed"] * 3.6,
-        "TAN(requirements_grade)*100": math.tan(si["requirements_grade"]) * 100,
-    }
-    return table[f]
 
 
 def _supplier_block(w, row):

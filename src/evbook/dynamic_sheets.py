@@ -204,7 +204,7 @@ def write_dynamic(w, dyn: DynamicResults):
 
 def _simulated_with(w, row, stale_row):
     """Inputs the run used (Python constants) beside their live values; the stale flag."""
-    b, ws, si, items = w.b, w.ws_dyn, w.si, w.inputs.items
+    b, ws, items = w.b, w.ws_dyn, w.inputs.items
     ws.write_string(row, 0, "Inputs the simulation was computed with", b.f_subtitle)
     row += 1
     for col, h in enumerate(["Input", "Simulated with (SI)", "SI unit", "Now (live)", "Changed?"]):

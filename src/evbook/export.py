@@ -16,11 +16,6 @@ def _num(x):
     return x
 
 
-def _fmt(x) -> str:
-    x = _num(x)
-    return repr(x) if isinstance(x, float) else str(x)
-
-
 def to_data(inp: inputs_mod.Inputs) -> dict:
     """Nested input-file data (the shape of a parsed YAML file)."""
     data: dict = {"name": inp.name}
@@ -40,7 +35,8 @@ def to_data(inp: inputs_mod.Inputs) -> dict:
         for sw in specs.sweeps:
             raw = {"name": sw.name, "output": sw.output}
             for axis_name, ax in zip(("x", "y"), sw.axes):
-                start, stop = ((f"{_fmt(ax.start)} {ax.unit}", f"{_fmt(ax.stop)} {ax.unit}") if ax.unit
+                fmt = inputs_mod.format_number
+                start, stop = ((f"{fmt(ax.start)} {ax.unit}", f"{fmt(ax.stop)} {ax.unit}") if ax.unit
                                else (_num(ax.start), _num(ax.stop)))
                 raw[axis_name] = {"input": ax.key, "start": start, "stop": stop, "points": ax.points}
             sweeps.append(raw)

@@ -197,8 +197,8 @@ class InputItem:
     def as_text(self) -> str:
         """The value as it would be written in YAML."""
         if self.unit:
-            return f"{_fmt_number(self.value)} {self.unit}"
-        return self.value if isinstance(self.value, str) else _fmt_number(self.value)
+            return f"{format_number(self.value)} {self.unit}"
+        return self.value if isinstance(self.value, str) else format_number(self.value)
 
 
 def _si_unit(f: Field) -> str:
@@ -207,7 +207,8 @@ def _si_unit(f: Field) -> str:
     return DIMENSIONS[f.dimension][1]
 
 
-def _fmt_number(x) -> str:
+def format_number(x) -> str:
+    """A number as typed in YAML: ``4000.0 -> '4000'``, ``0.45 -> '0.45'`` (shortest exact form)."""
     if isinstance(x, float) and x.is_integer() and abs(x) < 1e15:
         return str(int(x))
     return repr(x) if isinstance(x, float) else str(x)
@@ -552,7 +553,7 @@ def _item(f: Field, raw, line, err) -> InputItem:
     except UnitProblem as exc:
         raise err(path, str(exc)) from None
     si = q.si
-    _check_bounds(f, si, f"{_fmt_number(q.value)} {q.unit}", path, err)
+    _check_bounds(f, si, f"{format_number(q.value)} {q.unit}", path, err)
     return InputItem(f, q.value, q.unit, si, factor=q.factor, slope=q.slope, line=line)
 
 
@@ -590,9 +591,9 @@ def describe_bounds(f: Field) -> str:
         return "must be in (0, 1]"
     parts = []
     if lo is not None:
-        parts.append(f"{'>' if f.lower_open else '>='} {_fmt_number(float(lo))}")
+        parts.append(f"{'>' if f.lower_open else '>='} {format_number(float(lo))}")
     if hi is not None:
-        parts.append(f"{'<' if f.upper_open else '<='} {_fmt_number(float(hi))}")
+        parts.append(f"{'<' if f.upper_open else '<='} {format_number(float(hi))}")
     return "must be " + " and ".join(parts)
 
 

@@ -15,6 +15,7 @@ from pathlib import Path
 
 from . import inputs as inputs_mod
 from .errors import InputError, UnreadableWorkbook
+from .inputs import format_number
 
 _CELL = re.compile(r"^\$?([A-Z]+)\$?(\d+)(?::\$?([A-Z]+)\$?(\d+))?$")
 
@@ -61,11 +62,6 @@ def name_ref(wb, name):
     return sheet, col, int(row), int(row2 or row)
 
 
-def _fmt(value):
-    if isinstance(value, float) and value.is_integer() and abs(value) < 1e15:
-        return str(int(value))
-    return repr(value) if isinstance(value, float) else str(value)
-
 
 def read_raw(wb, source: str):
     """The workbook's inputs as input-file data, and {key path: cell} for messages.
@@ -107,7 +103,7 @@ def read_raw(wb, source: str):
         if f.dimension in ("number", "count", "choice"):
             node[f.path[-1]] = value
         else:
-            node[f.path[-1]] = f"{_fmt(value)} {unit or ''}".strip() if not isinstance(value, bool) else value
+            node[f.path[-1]] = f"{format_number(value)} {unit or ''}".strip() if not isinstance(value, bool) else value
     ranges = []
     k = 1
     while (ref := name_ref(wb, f"studies_fig2_range_{k}")) is not None:
@@ -117,7 +113,7 @@ def read_raw(wb, source: str):
         if value is None:
             raise InputError(f"studies.fig2.ranges[{k - 1}]", "the input cell is empty", line=f"{sheet}!C{row}",
                              source=source)
-        ranges.append(f"{_fmt(value)} {unit or ''}".strip())
+        ranges.append(f"{format_number(value)} {unit or ''}".strip())
         k += 1
     if ranges:
         data.setdefault("studies", {}).setdefault("fig2", {})["ranges"] = ranges

@@ -16,6 +16,7 @@ import numpy as np
 from xlsxwriter.utility import xl_rowcol_to_cell
 
 from . import expand as expand_mod
+from .inputs import format_number
 from .studies import OUTPUTS, Sweep, sensitivity_values, swing, sweep_values
 
 SHEET_STUDIES = "Studies"
@@ -114,7 +115,7 @@ def read_definitions(wb, value_of) -> dict:
             axis = {"input": inp[0]}
             for end in ("start", "stop"):
                 val, unit = value_of(f"{p}_{axis_name}_{end}")
-                axis[end] = f"{_fmt(val)} {unit}".strip() if unit else val
+                axis[end] = f"{format_number(val)} {unit}".strip() if unit else val
             axis["points"] = value_of(f"{p}_{axis_name}_points")[0]
             raw[axis_name] = axis
         sweeps.append(raw)
@@ -129,11 +130,6 @@ def read_definitions(wb, value_of) -> dict:
                               "inputs": (ins[0] if ins else None)}
     return out
 
-
-def _fmt(value):
-    if isinstance(value, float) and value.is_integer() and abs(value) < 1e15:
-        return str(int(value))
-    return repr(value) if isinstance(value, float) else str(value)
 
 
 # ---------------------------------------------------------------------------

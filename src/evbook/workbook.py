@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import xlsxwriter
-from xlsxwriter.utility import xl_col_to_name, xl_rowcol_to_cell
+from xlsxwriter.utility import xl_rowcol_to_cell
 
 from . import __version__, model
 from .errors import EvbookError
@@ -608,7 +608,7 @@ class Writer:
 
     # ------------------------------------------------------------------ sweeps
     def write_sweeps(self):
-        b, ws = self.b, self.ws_sweeps
+        ws = self.ws_sweeps
         ws.set_column("A:A", 12)
         ws.set_column("B:L", 14)
         row = 3
