@@ -42,9 +42,9 @@ from ..workbook.formula_meaning import difference, formula_tokens
 from ..workbook.layout import CHECKS, SHEET_CHECKS, letter
 from ..workbook.readback import name_ref, open_workbook, read_raw
 from ..workbook.writer import render
-from . import engines
+from . import engines, xleval
 
-ENGINES = ("auto", "libreoffice", "formulas")
+ENGINES = ("auto", "xleval", "libreoffice", "formulas")
 
 #: Python-computed results named first among the examples of stale cells.
 _HEADLINE = ("zero_to_sixty_time", "peak_battery_power", "peak_motor_power", "traction_limited_share",
@@ -202,7 +202,7 @@ def _render(inputs):
     """(models, the bytes of the workbook evbook builds from `inputs`, its Book)."""
     models = compute_models(inputs)
     data, book = render(inputs, models.results, models.dynamic, models.derived, models.studies,
-                        models.acceleration)
+                        models.acceleration, models.cycles, package=False)
     return models, data, book
 
 
@@ -274,8 +274,26 @@ def _engine_name(engine: str) -> str:
     if engine not in ENGINES:
         raise EvbookError(f"unknown engine {engine!r} (one of {', '.join(ENGINES)})")
     if engine == "auto":
-        return "libreoffice" if engines.libreoffice_available() else "formulas"
+        return "xleval"
     return engine
+
+
+def _fallback_engine() -> str:
+    """The engine used when xleval meets a formula it does not implement."""
+    return "libreoffice" if engines.libreoffice_available() else "formulas"
+
+
+def _xleval_values(file: _Cells) -> dict:
+    """xleval's values of every formula cell of ``file``; raises xleval.Unsupported."""
+    constants = {cell: v for cell, v in file.values.items() if cell not in file.formulas}
+    names = {}
+    for name, text in file.names.items():
+        m = re.match(r"^=?('(?:[^']|'')+'|[^'!]+)!(\$?[A-Z]+\$?\d+(?::\$?[A-Z]+\$?\d+)?)$", text or "")
+        if m:
+            sheet = m.group(1)
+            sheet = sheet[1:-1].replace("''", "'") if sheet.startswith("'") else sheet
+            names[name] = (sheet, m.group(2))
+    return xleval.evaluate_workbook(file.formulas, constants, names)
 
 
 def _libreoffice_values(path: Path) -> dict:
@@ -316,9 +334,9 @@ def check_workbook(path, engine: str = "auto", rtol: float = 1e-9) -> CheckRepor
     if not (rtol >= 0):
         raise EvbookError(f"--rtol must be >= 0, got {rtol!r}")
     path = Path(path)
-    wb = open_workbook(path)
+    wb = open_workbook(path, snapshot=True)
     engine = _engine_name(engine)
-    recalculated = _start_engine(engine, path)
+    recalculated = _start_engine(engine, path) if engine != "xleval" else None
     report = CheckReport(path, engine, rtol)
     add = report.findings.append
     record = read_record(wb)
@@ -404,7 +422,16 @@ def check_workbook(path, engine: str = "auto", rtol: float = 1e-9) -> CheckRepor
                             f"holds the constant {_fmt(value)} where the build wrote {text}"))
 
     # the engine
-    values = recalculated()
+    if recalculated is None:
+        try:
+            values = _xleval_values(file)
+        except xleval.Unsupported as exc:
+            fallback = _fallback_engine()
+            report.notes.append(f"xleval cannot evaluate this workbook ({exc}); recalculated with {fallback}")
+            report.engine = engine = fallback
+            values = _start_engine(fallback, path)()
+    else:
+        values = recalculated()
 
     # the workbook's own checks, except the staleness flag (reported as such)
     value_col, label_col = letter(CHECKS.value), letter(CHECKS.label)

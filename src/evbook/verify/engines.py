@@ -257,7 +257,9 @@ def _cells_of_ref(ref: str) -> list[str]:
 def _formula_cells_of(wb) -> dict[Cell, str]:
     out: dict[Cell, str] = {}
     for ws in wb.worksheets:
-        for row in ws.iter_rows():
+        # a readback.Snapshot sheet holds its non-empty cells in `cells`; an openpyxl sheet iterates rows
+        rows = [ws.cells.values()] if hasattr(ws, "cells") else ws.iter_rows()
+        for row in rows:
             for c in row:
                 if c.data_type != "f":
                     continue

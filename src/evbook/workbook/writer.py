@@ -901,11 +901,13 @@ def _conv_value(conv: str) -> float:
 
 
 def render(inputs: Inputs, results: dict | None = None, dynamic=None, derived=None,
-           studies=None, acceleration=None, cycles=None) -> tuple[bytes, Book]:
+           studies=None, acceleration=None, cycles=None, package: bool = True) -> tuple[bytes, Book]:
     """Lay out the whole workbook in memory and return its bytes.
 
     ``dynamic`` is a :class:`evbook.model.dynamic.DynamicResults` (or None
-    for a workbook without the dynamic sheets).
+    for a workbook without the dynamic sheets). ``package=False`` lays out
+    the cells only (``evbook check`` reads them from the Book) and returns
+    no bytes: the zip is never written.
     """
     if results is None:
         results = steady.steady_state(inputs.si)
@@ -938,5 +940,7 @@ def render(inputs: Inputs, results: dict | None = None, dynamic=None, derived=No
     w.write_banners()
     write_record(book, inputs)          # the hidden record of what this build wrote
     book.print_report = book.finish(inputs.name, w.page_setup())
+    if not package:
+        return b"", book
     wb.close()
     return buf.getvalue(), book
