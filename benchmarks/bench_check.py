@@ -2,7 +2,7 @@
 
 Usage::
 
-    python benchmarks/bench_check.py [--repeat 3] [--engines auto,libreoffice,formulas] [--profile]
+    python benchmarks/bench_check.py [--repeat 3] [--engines xleval,libreoffice,formulas] [--profile]
 
 Builds ``templates/f150.yaml`` into a temporary folder, then times
 ``evbook check BOOK`` as a new process (what a CI job pays) for each engine,
@@ -84,7 +84,7 @@ def phases(book: Path) -> None:
 def main() -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--repeat", type=int, default=3)
-    p.add_argument("--engines", default="auto,libreoffice,formulas")
+    p.add_argument("--engines", default="xleval,libreoffice,formulas")
     p.add_argument("--profile", action="store_true")
     args = p.parse_args()
     with tempfile.TemporaryDirectory(prefix="evbook-bench-check-") as tmp:
