@@ -7,9 +7,7 @@ from a comparison written here; never from the module's own output.
 
 from __future__ import annotations
 
-import os
 import shutil
-import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -23,6 +21,7 @@ from evbook.io import cycle_data
 from evbook.io.loader import load
 from evbook.verify.engines import cached_values, defined_names, recalculate_formulas, recalculate_libreoffice
 from evbook.workbook.build import build_workbook
+from _uno import start_uno_office
 from test_cycles import readme_table, reference
 from vehicles import variant, write_yaml
 
@@ -31,7 +30,6 @@ SUFFIXES = ("distance", "wheel_energy_positive", "wheel_energy_negative", "batte
             "peak_power", "rms_torque", "trace_met")
 UNITS = {"distance": "km", "wheel_energy_positive": "kWh", "wheel_energy_negative": "kWh", "battery_energy": "kWh",
          "consumption": "Wh/km", "range": "km", "peak_power": "kW", "rms_torque": "N*m", "trace_met": "TRUE/FALSE"}
-UNO = Path(__file__).with_name("_uno_type_save.py")
 
 
 @pytest.fixture(scope="module")
@@ -131,7 +129,7 @@ def _value_cell(path, name):
 def test_libreoffice_recomputes_and_an_edited_mass_moves_the_cycle_outputs(f150_book, tmp_path):
     """LibreOffice (a) recalculates the built book to 1e-9; (b) over UNO, typing a new vehicle mass moves every
     cycle output to the independent integration of the edited vehicle, and flags the trace following stale."""
-    soffice = require_libreoffice()
+    require_libreoffice()
     y, x = f150_book
     recalculated = recalculate_libreoffice([x], outdir=tmp_path / "lo")[x]
     cached = cached_values(x)
@@ -139,14 +137,11 @@ def test_libreoffice_recomputes_and_an_edited_mass_moves_the_cycle_outputs(f150_
         if isinstance(cached.get(c), float):
             assert recalculated[c] == pytest.approx(cached[c], rel=1e-9, abs=1e-12), c
     sheet, cell = _value_cell(x, "vehicle_mass")
-    edited = tmp_path / "edited.xlsx"
-    run = subprocess.run(["/usr/bin/python3", str(UNO), soffice, str(x), str(edited), f"{sheet}!{cell}=5000"],
-                         capture_output=True, text=True, timeout=300)
-    if run.returncode != 0 and "No module named 'uno'" in run.stderr:
-        if os.environ.get("CI") == "true":
-            pytest.fail("python3-uno is required when CI=true (.ci/run installs it)", pytrace=False)
-        pytest.skip("python3-uno is not installed")
-    assert run.returncode == 0, run.stderr
+    office = start_uno_office()            # skips (fails under CI=true) without python3-uno
+    try:
+        edited = office.save_as(x, tmp_path / "edited.xlsx", [(sheet, cell, 5000)])
+    finally:
+        office.close()
     before, after = named_values(x), named_values(edited)
     si = load(write_yaml(tmp_path / "e.yaml", variant(vehicle__mass="5000 lb"))).si
     for name in NAMES:
