@@ -214,3 +214,17 @@ def test_rebuild_only_inputs_have_their_own_colour(original):
     assert not wb[s][c].fill.fgColor.rgb.upper().endswith(rebuild)
     key = [str(wb["Key"].cell(r, 1).value) for r in range(1, 60)]
     assert "rebuild-only input" in key and "stale Python result" in key
+
+
+def test_openpyxl_save_without_cached_values_diffs_clean(original, tmp_path):
+    """A save without cached values (openpyxl) is no change: diff computes the missing values with xleval."""
+    out = openpyxl_resave(original, tmp_path / "openpyxl.xlsx")
+    from evbook.verify.engines import cached_values
+
+    cached = cached_values(out)
+    assert sum(v is None for v in cached.values()) > 1000      # the resave really dropped the cached values
+    diff = run("diff", original, out)
+    assert diff.exit_code == 0, diff.output
+    assert "formulas had no cached value, computed with xleval" in diff.output
+    back = run("diff", out, original)
+    assert back.exit_code == 0, back.output

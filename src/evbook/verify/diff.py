@@ -82,7 +82,9 @@ from ..io.typed_inputs import cells_by_key, differences, show
 from ..workbook.build import build_workbook
 from ..workbook.build_record import read_record
 from ..workbook.layout import NAMES, SHEET_NAMES
-from ..workbook.readback import read_raw
+from ..workbook.readback import Snapshot, read_raw
+from . import xleval
+from .engines import EngineError
 
 __all__ = [
     "Change",
@@ -261,6 +263,8 @@ class Computed:
     input_cells: dict = field(default_factory=dict)
     #: ``{sheet: set of addresses}`` of the Python-computed cells from the build record (None: no record)
     python: dict | None = None
+    #: formula cells saved without a cached value whose value xleval computed for the comparison
+    recalculated: int = 0
 
 
 def _load_bytes(path) -> bytes:
@@ -333,6 +337,7 @@ def _read(path, data: bytes, python_hint=None) -> Computed:
         python = out.python if out.python is not None else (python_hint or {})
         order: list[tuple[str, int, int, str]] = []   # (sheet, row, col, source)
         python_values = {}
+        formula_text = {}                              # {(sheet, "A1"): text}, for cells saved without a value
         for ws in wb.worksheets:
             py = python.get(ws.title, ())
             for row in ws.iter_rows():
@@ -345,6 +350,10 @@ def _read(path, data: bytes, python_hint=None) -> Computed:
                             python_values[(ws.title, c.row, c.column)] = _value_of(c.value, c.data_type, wb.epoch)
                     elif c.data_type == "f":
                         order.append((ws.title, c.row, c.column, "formula"))
+                    if c.data_type == "f":
+                        text = c.value if isinstance(c.value, str) else getattr(c.value, "text", None)
+                        if text:
+                            formula_text[(ws.title, c.coordinate)] = text
     finally:
         wb.close()
     # Pass 2, cached values (read only: a workbook loaded with data_only=True
@@ -359,6 +368,7 @@ def _read(path, data: bytes, python_hint=None) -> Computed:
                         values[(ws.title, c.row, c.column)] = _value_of(c.value, c.data_type, wb.epoch)
     finally:
         wb.close()
+    out.recalculated = _fill_uncached(values, formula_text, names)
     for key, areas, text in names:
         if areas is None or any(sheet not in sheets for sheet, _ in areas):
             out.names[key] = Value("definition", text or "")
@@ -380,17 +390,62 @@ def _read(path, data: bytes, python_hint=None) -> Computed:
     return out
 
 
+def _fill_uncached(values: dict, formula_text: dict, names: list) -> int:
+    """Give the formula cells saved without a cached value (openpyxl, some converters) the value xleval computes.
+
+    A workbook written without recalculation holds formulas and no results; without this every
+    formula cell would read as a change to "empty". Returns how many cells were filled (0 when
+    every formula has its value, or when a formula is beyond xleval: then they stay empty).
+    """
+    from openpyxl.utils.cell import coordinate_from_string, column_index_from_string
+
+    def rc(addr):
+        col, row = coordinate_from_string(addr)
+        return row, column_index_from_string(col)
+
+    missing = [cell for cell in formula_text if (cell[0], *rc(cell[1])) not in values]
+    if not missing:
+        return 0
+    from openpyxl.utils.cell import get_column_letter
+
+    constants = {}
+    for (sheet, r, c), v in values.items():
+        cell = (sheet, f"{get_column_letter(c)}{r}")
+        if cell not in formula_text and v.type != "empty":
+            constants[cell] = EngineError(v.value) if v.type == "error" else v.value
+    defined = {}
+    for key, areas, _ in names:
+        if areas is not None and len(areas) == 1 and "!" not in key:
+            defined[key] = areas[0]
+    try:
+        computed = xleval.evaluate_workbook(formula_text, constants, defined)
+    except xleval.Unsupported:
+        return 0
+    for cell in missing:
+        v = computed[cell]
+        if isinstance(v, EngineError):
+            value = Value("error", str(v))
+        elif isinstance(v, bool):
+            value = Value("bool", v)
+        elif isinstance(v, float):
+            value = Value("number", v)
+        elif v is None or v == "":
+            value = Value("number", 0.0) if v is None else EMPTY
+        else:
+            value = Value("text", str(v))
+        values[(cell[0], *rc(cell[1]))] = value
+    return len(missing)
+
+
 def _read_inputs(out: Computed, data: bytes) -> None:
     """The inputs as typed (unvalidated: a bad cell is shown as it stands), for the inputs section."""
     import openpyxl
 
-    wb = openpyxl.load_workbook(io.BytesIO(data))
+    wb = Snapshot(openpyxl.load_workbook(io.BytesIO(data), read_only=True))
     try:
         raw, cells = read_raw(wb, out.label)
     except EvbookError:
         return
-    finally:
-        wb.close()
     out.inputs, out.input_cells = raw, cells_by_key(cells)
 
 
@@ -645,6 +700,8 @@ class Diff:
     cells_compared: int
     units: dict = field(default_factory=dict)
     inputs: list = field(default_factory=list)
+    #: {label: n} of a side saved without cached values: n formula values computed by xleval
+    recalculated: dict = field(default_factory=dict)
 
     def unit_of(self, key: str) -> str:
         """Unit of a name (``motor_speed[3]`` -> that of ``motor_speed``) or a named cell; '' if unknown."""
@@ -666,6 +723,8 @@ class Diff:
     def summary(self) -> str:
         """One line: what was compared and how many changes of each kind."""
         scope = f"{self.names_compared} names and {self.cells_compared} computed cells, rtol {self.rtol:g}"
+        for label, n in self.recalculated.items():
+            scope += f"; {label}: {n} formulas had no cached value, computed with xleval"
         if not self.changes:
             return f"no changes of computed values ({scope})" if self.inputs else f"no changes ({scope})"
         n = len(self.changes)
@@ -819,7 +878,9 @@ def diff_workbooks(a, b, rtol=1e-9) -> Diff:
         old = read_computed(a, new.python)
     elif new.python is None and old.python is not None:
         new = read_computed(b, old.python)
-    return compare_computed(old, new, rtol)
+    d = compare_computed(old, new, rtol)
+    d.recalculated = {c.label: c.recalculated for c in (old, new) if c.recalculated}
+    return d
 
 
 def run_diff(a, b, rtol=1e-9, fmt="text", max_rows=None) -> tuple[str, int]:

@@ -871,6 +871,8 @@ class Evaluator:
             self.refs.pop()
         if isinstance(v, Arr):
             v = v.rows[0][0] if v.shape == (1, 1) else VALUE
+        if v is None:
+            v = 0.0                      # a formula of an empty cell shows 0
         self.values[key] = v
         return v
 
