@@ -48,6 +48,9 @@ class DynamicResults:
     target: float = math.nan      # s, requirements.zero_to_sixty
     margin: float = math.nan      # s, target - 0-60 time; nan where 60 mph is not reached
     passes: bool = False          # 60 mph reached within the target
+    #: the issue-12 powertrain (datasheet motor or a motor per axle) the run used, None for the paper's
+    #: motor table (physics.dynamics); then run/trace are physics.powertrain_run.PowertrainRun/PowertrainTrace
+    powertrain: object = None
 
     #: Units of :meth:`summary`.
     SUMMARY_UNITS = {"zero_to_sixty_time": "s", "traction_limited_share": "%", "peak_motor_torque": "N*m",
@@ -104,6 +107,25 @@ def compute(inputs) -> DynamicResults:
     target = si["requirements_zero_to_sixty"]
     margin = (target - run.time_to_60) if run.reached else math.nan
     return DynamicResults(run, trace, masses, times, target, margin, bool(run.reached and margin >= 0))
+
+
+def compute_powertrain(inputs) -> DynamicResults:
+    """The 0-60 run, its trace and the Fig. 9 sweep of a vehicle with a datasheet motor or a motor per axle
+    (:mod:`evbook.physics.powertrain_run`, :func:`evbook.physics.powertrain.acceleration_runs`)."""
+    from ..physics import powertrain as pt
+    from ..physics.powertrain_run import zero_to_sixty
+    from .acceleration import powertrain_of
+
+    si = inputs.si
+    powertrain = powertrain_of(inputs)
+    run, trace = zero_to_sixty(si, powertrain, TRACE_DT)
+    s = steady.sweep_positions(int(si["studies_fig9_points"]))
+    lo, hi = si["studies_fig9_battery_mass_min"], si["studies_fig9_battery_mass_max"]
+    masses = lo + (hi - lo) * s
+    times = np.atleast_1d(pt.acceleration_runs(si, powertrain, 0.0, dynamics.SIXTY_MPH, battery_mass=masses).time)
+    target = si["requirements_zero_to_sixty"]
+    margin = (target - run.time_to_60) if run.reached else math.nan
+    return DynamicResults(run, trace, masses, times, target, margin, bool(run.reached and margin >= 0), powertrain)
 
 
 @dataclass(frozen=True)

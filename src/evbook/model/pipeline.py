@@ -11,6 +11,7 @@ from ..physics.derive import derive_requirements
 from .acceleration import compute as compute_acceleration
 from .cycles import compute as compute_cycles
 from .dynamic import compute as compute_dynamic
+from .dynamic import compute_powertrain as compute_powertrain_dynamic
 from .progress import Progress
 from .studies import compute as compute_studies
 from .studies import estimate as estimate_studies
@@ -22,7 +23,7 @@ class Models:
     """Everything a workbook shows, computed from validated inputs by :func:`compute_models`."""
 
     results: dict                 # steady state (physics.steady.steady_state)
-    dynamic: object = None        # model.dynamic.DynamicResults, with a motor
+    dynamic: object = None        # model.dynamic.DynamicResults, with any motor
     derived: object = None        # physics.derive.DerivedRequirements, with a motor
     studies: object = None        # model.studies.StudyResults, with studies
     acceleration: object = None   # model.acceleration.AccelerationResults, with issue-12 inputs
@@ -54,6 +55,11 @@ def compute_models(inp, progress=None, no_limit=False) -> Models:
         except ValueError as exc:      # contradictory inputs the loader cannot see alone
             raise InputError("vehicle", str(exc), source=inp.source) from None
         models.derived = derive_requirements(inp.si, inp.motor)
+    elif inp.motors:                   # a datasheet motor or a motor per axle (issue 12): no derived window
+        try:
+            models.dynamic = compute_powertrain_dynamic(inp)
+        except ValueError as exc:
+            raise InputError("vehicle", str(exc), source=inp.source) from None
     if inp.uses_powertrain:
         try:
             models.acceleration = compute_acceleration(inp)

@@ -63,7 +63,7 @@ def write_acceleration(w, row: int) -> int:
         b.colour_status(ws, row, 10)
         ws.write_string(row, 11, f"traction limited {res.traction_limited_share:.0%} of the time"
                         if _num(res.traction_limited_share) else res.reason, b.f_name)
-        if t.name == "acceleration_0mph_60mph_time" and inp.motor is None:
+        if t.name == "acceleration_0mph_60mph_time" and w.dynamic is None:
             # the paper's output name, for a vehicle without the Dynamic sheet
             b.formula(ws, row, 6, f"={t.name}", res.time if _num(res.time) else "n/a",
                       b.f_output if _num(res.time) else b.f_formula_gen)
@@ -132,7 +132,7 @@ def write_acceleration(w, row: int) -> int:
         b.colour_status(ws, row, 10)
         ws.write_string(row, 11, "G_max = omega_max r / V_cruise (the hyperbola's end)", b.f_name)
         row += 1
-    if inp.motor is None:
+    if w.dynamic is None:
         why = ("a motor per axle" if acc.axle == "all" else "a datasheet motor")
         row += 1
         ws.write_string(row, 0, f"No Dynamic and Trace sheets: they show the paper's one-motor table model "

@@ -94,7 +94,9 @@ def write_dynamic(w, dyn: DynamicResults):
     ws.set_column("D:D", 14)
     ws.set_column("E:E", 9)
     ws.set_column("F:F", 44)
-    ws.write_string(3, 0, "Purple cells were computed in Python at build time (solve_ivp, eqs. 17-23); they do not "
+    how = ("solve_ivp, eqs. 17-23" if dyn.powertrain is None else
+           f"evbook.physics.powertrain: t = integral dV / a(V), eqs. 17-23 with {_powertrain_words(dyn)}")
+    ws.write_string(3, 0, f"Purple cells were computed in Python at build time ({how}); they do not "
                     "follow edits. Live formulas are black.", b.f_name)
     ws.write_string(4, 0, "Dynamic results stale (inputs edited since the simulation)?", b.f_subtitle)
     stale_row = 4
@@ -121,6 +123,14 @@ def write_dynamic(w, dyn: DynamicResults):
         ("Distance covered in the run", "zero_to_sixty_distance", run.distance, "m",
          (run.distance / M_PER_FT, "ft")),
     ]
+    if dyn.powertrain is not None and dyn.powertrain.axle == "all":     # the torque of each axle's motor
+        summary[2] = ("Peak motor torque (front + rear, at one motor speed)",) + summary[2][1:]
+        summary[3:3] = [
+            ("Peak front motor torque", "peak_front_motor_torque", run.peak_front_motor_torque, "N*m",
+             (run.peak_front_motor_torque / NM_PER_LBF_FT, "lbf*ft")),
+            ("Peak rear motor torque", "peak_rear_motor_torque", run.peak_rear_motor_torque, "N*m",
+             (run.peak_rear_motor_torque / NM_PER_LBF_FT, "lbf*ft")),
+        ]
     for label, name, value, unit, us in summary:
         ws.write_string(row, 0, label, b.f_text)
         if isinstance(value, str):
@@ -159,8 +169,12 @@ def write_dynamic(w, dyn: DynamicResults):
     b.colour_status(ws, row, 1)
     w.dyn_status = status
     row += 2
-    ws.write_string(row, 0, "Paper, for comparison: 9.2 s at 140 kW with its (unpublished) Figure 6 motor.",
-                    b.f_name)
+    if dyn.powertrain is None:
+        ws.write_string(row, 0, "Paper, for comparison: 9.2 s at 140 kW with its (unpublished) Figure 6 motor.",
+                        b.f_name)
+    else:
+        ws.write_string(row, 0, "The acceleration targets (requirements.acceleration) are on the Requirements "
+                                "sheet, from the same integrator.", b.f_name)
     row += 2
     row = _simulated_with(w, row, stale_row)
     row = _fig9(w, dyn, row + 2)
@@ -212,12 +226,24 @@ def _simulated_with(w, row, stale_row):
                       b.f_formula_gen)
         ws.write_string(row, 2, "as typed", b.f_text)
         row += 1
+    if w.inputs.motor is None:
+        # the issue-12 motor blocks (datasheet motors, a motor per axle) and targets: a copy of their text
+        spec = _powertrain_spec_text(w) if "powertrain_spec" in w.b.names else None
+        if spec is not None:
+            ws.write_string(row, c.key, "motor datasheets and acceleration targets (powertrain_spec, as typed)",
+                            b.f_text)
+            ws.write_string(row, c.value, spec, b.f_python)
+            b.formula(ws, row, c.changed, f"=powertrain_spec<>{xl_rowcol_to_cell(row, c.value)}", False,
+                      b.f_formula_gen)
+            row += 1
+    motor_items = () if w.inputs.motor is None else (
+        ("motor.curve speeds", "motor_speed", w.inputs.motor.speed),
+        ("motor.curve torques", "motor_torque", w.inputs.motor.torque),
+        ("motor.curve efficiencies", "motor_efficiency", w.inputs.motor.efficiency))
     # the motor table: copies of the SI columns
-    m_first, m_last = w.motor_rows
+    m_first, m_last = getattr(w, "motor_rows", (0, -1))
     n = m_last - m_first + 1
-    for label, name, values in (("motor.curve speeds", "motor_speed", w.inputs.motor.speed),
-                                ("motor.curve torques", "motor_torque", w.inputs.motor.torque),
-                                ("motor.curve efficiencies", "motor_efficiency", w.inputs.motor.efficiency)):
+    for label, name, values in motor_items:
         ws.write_string(row, c.key, f"{label} (table, {n} rows; copy at the right)", b.f_text)
         col0 = c.motor_copy + ("motor_speed", "motor_torque", "motor_efficiency").index(name)
         ws.write_string(first - 1, col0, f"{name} simulated", b.f_header)
@@ -236,6 +262,23 @@ def _simulated_with(w, row, stale_row):
     b.formula(ws, stale_row, 5, '=IF(dynamic_results_stale,"Inputs changed: rerun evbook build --from this '
               'file","Up to date with the inputs")', "Up to date with the inputs", b.f_name)
     return row
+
+
+def _powertrain_words(dyn) -> str:
+    """The issue-12 powertrain in words, e.g. "a datasheet motor on the front axle"."""
+    pt = dyn.powertrain
+    kinds = {axle: getattr(m, "kind", "table") for axle, m in (("front", pt.front), ("rear", pt.rear))
+             if m is not None}
+    if pt.axle == "all":
+        return f"a motor per axle (front: {kinds['front']}, rear: {kinds['rear']}; each axle to its own tyre limit)"
+    return f"a {kinds[pt.axle]} motor on the {pt.axle} axle"
+
+
+def _powertrain_spec_text(w):
+    """The text of the powertrain_spec cell (the issue-12 blocks as given, JSON)."""
+    import json
+
+    return json.dumps(w.inputs.powertrain_blocks, sort_keys=True) if w.inputs.powertrain_blocks else None
 
 
 def _definition_value(w, name):
@@ -343,21 +386,58 @@ TRACE_COLUMNS = (
 )
 
 
+#: The Trace sheet of a datasheet motor on one axle (physics.powertrain_run.PowertrainTrace).
+POWERTRAIN_COLUMNS = TRACE_COLUMNS[:12] + (
+    ("Front normal load W_f (eq. 18)", "N", "front_normal_load", 1.0),
+    ("Rear normal load W_r (eq. 20)", "N", "rear_normal_load", 1.0),
+    ("Traction limited?", "-", "traction_limited", None),
+    ("Battery limited?", "-", "battery_limited", None),
+)
+
+#: The Trace sheet of a motor per axle: each axle's torque, force, normal load and tyre limit.
+AWD_COLUMNS = TRACE_COLUMNS[:6] + (
+    ("Front motor torque", "N*m", "front_motor_torque", 1.0),
+    ("Rear motor torque", "N*m", "rear_motor_torque", 1.0),
+    ("Front axle force F_f", "N", "front_force", 1.0),
+    ("Rear axle force F_r", "N", "rear_force", 1.0),
+    ("Tractive force F_x = F_f + F_r", "N", "tractive_force", 1.0),
+    ("Front normal load W_f (eq. 18)", "N", "front_normal_load", 1.0),
+    ("Rear normal load W_r (eq. 20)", "N", "rear_normal_load", 1.0),
+    ("Front tyre limit mu W_f", "N", "front_tyre_limit", 1.0),
+    ("Rear tyre limit mu W_r", "N", "rear_tyre_limit", 1.0),
+    ("Motor power (front + rear)", "kW", "motor_power", 1e-3),
+    ("Battery power", "kW", "battery_power", 1e-3),
+    ("Battery current", "A", "battery_current", 1.0),
+    ("Front at tyre limit?", "-", "front_limited", None),
+    ("Rear at tyre limit?", "-", "rear_limited", None),
+    ("Battery limited?", "-", "battery_limited", None),
+)
+
+
+def trace_columns(dyn) -> tuple:
+    """The Trace sheet's columns for this run: (header, unit, trace field, scale or None for a bool)."""
+    if dyn.powertrain is None:
+        return TRACE_COLUMNS
+    return AWD_COLUMNS if dyn.powertrain.axle == "all" else POWERTRAIN_COLUMNS
+
+
 def _trace(w, dyn):
     b, ws, tr = w.b, w.ws_trace, dyn.trace
-    ws.set_column(0, len(TRACE_COLUMNS) - 1, 13)
+    columns = trace_columns(dyn)
+    ws.set_column(0, len(columns) - 1, 13)
+    how = "eqs. 17-23" if dyn.powertrain is None else f"eqs. 17-23 with {_powertrain_words(dyn)}"
     ws.write_string(3, 0, f"Full-throttle run from rest, sampled every {TRACE_DT} s (Python-computed, "
-                    "eqs. 17-23).", b.f_name)
+                    f"{how}).", b.f_name)
     row = 5
-    for col, (h, unit, _, _) in enumerate(TRACE_COLUMNS):
+    for col, (h, unit, _, _) in enumerate(columns):
         ws.write_string(row, col, f"{h} [{unit}]", b.f_header)
     ws.set_row(row, 30)
     ws.freeze_panes(row + 1, 1)
     row += 1
     first = row
-    data = [getattr(tr, f) for _, _, f, _ in TRACE_COLUMNS]
+    data = [getattr(tr, f) for _, _, f, _ in columns]
     for i in range(len(tr.time)):
-        for col, ((_, _, _, scale), arr) in enumerate(zip(TRACE_COLUMNS, data)):
+        for col, ((_, _, _, scale), arr) in enumerate(zip(columns, data)):
             if scale is None:
                 ws.write_boolean(row, col, bool(arr[i]), b.f_python_gen)
             else:
@@ -380,4 +460,4 @@ def _trace(w, dyn):
         return chart
 
     w.summary_charts["fig8"] = lambda: make((470, 300))
-    ws.insert_chart(first, len(TRACE_COLUMNS) + 1, make())
+    ws.insert_chart(first, len(columns) + 1, make())
