@@ -90,9 +90,8 @@ def test_templates_build_and_read_back(tmp_path, name):
         assert f"{stem}_required_battery_power" in wb.defined_names
         assert f"{stem}_required_torque_scale" in wb.defined_names
     assert "powertrain_top_speed" in wb.defined_names and "powertrain_spec" in wb.defined_names
-    assert "Dynamic" not in wb.sheetnames                      # the paper's table-motor sheets
-    if name == "bolt_ev":
-        assert "zero_to_sixty_time" in wb.defined_names
+    assert "Dynamic" in wb.sheetnames and "Trace" in wb.sheetnames       # from evbook.physics.powertrain_run
+    assert "zero_to_sixty_time" in wb.defined_names
     res = runner.invoke(main, ["check", str(out)])
     assert res.exit_code == 0, res.output
     exported = tmp_path / "back.yaml"

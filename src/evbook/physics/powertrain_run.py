@@ -209,15 +209,17 @@ def zero_to_sixty(si, powertrain, dt=0.05, v_to=SIXTY_MPH):
     else:                                   # stalls (or too slow): a(V) -> 0, approached only
         v_end = 0.999 * float(min(runs.top_speed, v_to))
     if v_end > 0:
-        edges = _cells(v_end, runs.cuts)
+        # the run as far as it goes (its smooth pieces: the target speed's run stops at the status)
+        upto = runs if reached else pt.acceleration_runs(si, powertrain, 0.0, v_end, keep_cuts=True)
+        edges = _cells(v_end, upto.cuts)
         t_cell, x_cell = _integrals(p, powertrain, edges[:-1], edges[1:])
         t_cum, x_cum = np.r_[0.0, np.cumsum(t_cell)], np.r_[0.0, np.cumsum(x_cell)]
-        end = float(runs.time) if reached else float(t_cum[-1])
+        end = float(upto.time) if int(upto.status) == pt.REACHED else float(t_cum[-1])
         n = int(math.ceil(end / dt - 1e-9))
         times = np.append(dt * np.arange(n, dtype=float), end)
         speed, distance = _speeds_at(p, powertrain, edges, t_cum, x_cum, times)
         speed[-1] = v_end
-        distance[-1] = float(runs.distance) if reached else float(x_cum[-1])
+        distance[-1] = float(upto.distance) if int(upto.status) == pt.REACHED else float(x_cum[-1])
         dense = pt.state(p, powertrain, edges)             # peaks on the grid (the run's own peaks beside)
     else:
         end, times, speed, distance = 0.0, np.zeros(1), np.zeros(1), np.zeros(1)

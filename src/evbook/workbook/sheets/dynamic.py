@@ -230,10 +230,10 @@ def _simulated_with(w, row, stale_row):
         # the issue-12 motor blocks (datasheet motors, a motor per axle) and targets: a copy of their text
         spec = _powertrain_spec_text(w) if "powertrain_spec" in w.b.names else None
         if spec is not None:
-            ws.write_string(row, c.key, "motor datasheets and acceleration targets (powertrain_spec, as typed)",
-                            b.f_text)
-            ws.write_string(row, c.value, spec, b.f_python)
-            b.formula(ws, row, c.changed, f"=powertrain_spec<>{xl_rowcol_to_cell(row, c.value)}", False,
+            ws.write_string(row, c.key, "motor datasheets and acceleration targets (powertrain_spec, as typed; "
+                                        "copy at the right)", b.f_text)
+            ws.write_string(row, c.motor_copy, spec, b.f_python)
+            b.formula(ws, row, c.changed, f"=powertrain_spec<>{xl_rowcol_to_cell(row, c.motor_copy)}", False,
                       b.f_formula_gen)
             row += 1
     motor_items = () if w.inputs.motor is None else (
