@@ -309,3 +309,35 @@ def test_check_rebuild_export_diff_round_trip_the_awd_workbook(books, tmp_path):
     res = run("diff", books["ioniq5_awd"], rebuilt)
     assert res.exit_code == 1
     assert res.output.index("battery.mass") < res.output.index("zero_to_sixty_time")
+
+
+@pytest.mark.libreoffice
+def test_battery_mass_typed_in_libreoffice_greys_the_awd_results(books, tmp_path):
+    """Typed over UNO as a user would: the Python results of the AWD workbook read STALE; check and
+    build --from see the edit."""
+    from _lo import require_libreoffice
+    from _uno import start_uno_office
+    from evbook.workbook.readback import name_ref, open_workbook
+
+    require_libreoffice()
+    original = books["ioniq5_awd"]
+    sheet, _, row, _ = name_ref(open_workbook(original), "battery_mass")
+    office = start_uno_office()
+    try:
+        saved = office.save_as(original, tmp_path / "typed.xlsx", [(sheet, f"C{row}", 600)])
+    finally:
+        office.close()
+    wv = openpyxl.load_workbook(saved, data_only=True)
+    assert _value(wv, "dynamic_results_stale") is True
+    for name in ("Dynamic", "Trace", "Requirements"):
+        assert wv[name]["B2"].value == "STALE – rebuild", name
+    assert _value(wv, "zero_to_sixty_status") == "STALE"
+    assert _value(wv, "checks_model") is True                 # only the staleness check fails
+    res = run("check", saved)
+    assert res.exit_code == 1 and "battery.mass  470 kg → 600 kg" in res.output and "stale:" in res.output
+    rebuilt = tmp_path / "rebuilt.xlsx"
+    assert run("build", "--from", saved, "-o", rebuilt).exit_code == 0
+    wr = openpyxl.load_workbook(rebuilt, data_only=True)
+    assert _value(wr, "dynamic_results_stale") is False
+    assert _value(wr, "zero_to_sixty_time") > _value(openpyxl.load_workbook(original, data_only=True),
+                                                      "zero_to_sixty_time")   # 130 kg more: slower

@@ -12,7 +12,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..physics import dynamics, steady
+from ..physics import powertrain as pt
 from ..physics.grid import zero_to_sixty_grid
+from ..physics.powertrain_run import zero_to_sixty
+from .acceleration import powertrain_of
 
 TRACE_DT = 0.05          # s, the trace's output interval
 
@@ -112,10 +115,6 @@ def compute(inputs) -> DynamicResults:
 def compute_powertrain(inputs) -> DynamicResults:
     """The 0-60 run, its trace and the Fig. 9 sweep of a vehicle with a datasheet motor or a motor per axle
     (:mod:`evbook.physics.powertrain_run`, :func:`evbook.physics.powertrain.acceleration_runs`)."""
-    from ..physics import powertrain as pt
-    from ..physics.powertrain_run import zero_to_sixty
-    from .acceleration import powertrain_of
-
     si = inputs.si
     powertrain = powertrain_of(inputs)
     run, trace = zero_to_sixty(si, powertrain, TRACE_DT)

@@ -9,6 +9,7 @@ soon as one of those inputs is edited.
 
 from __future__ import annotations
 
+import json
 import math
 
 from xlsxwriter.utility import xl_rowcol_to_cell
@@ -276,8 +277,6 @@ def _powertrain_words(dyn) -> str:
 
 def _powertrain_spec_text(w):
     """The text of the powertrain_spec cell (the issue-12 blocks as given, JSON)."""
-    import json
-
     return json.dumps(w.inputs.powertrain_blocks, sort_keys=True) if w.inputs.powertrain_blocks else None
 
 
