@@ -121,7 +121,7 @@ FIELDS: tuple[Field, ...] = (
     Field(("battery", "mass"), "Battery mass", "W_b", "mass", f"{P} eq. 12; Sec. II: 1000 lb",
           "Mass of the candidate battery pack", **POS),
     Field(("battery", "specific_energy"), "Battery specific energy", "D_se", "specific_energy",
-          f"{P} eq. 8", "Usable energy per unit battery mass", **POS),
+          f"{P} eq. 8", "Usable energy per unit battery mass", **POS, required=False),
     Field(("battery", "max_power"), "Battery maximum power", "P_b,max", "power", f"{P} Sec. III: 140 kW",
           "Maximum electrical power the pack can deliver", **POS),
     Field(("battery", "voltage"), "Battery pack voltage", "U", "voltage", f"{P} Sec. II: 300 V",
@@ -143,11 +143,11 @@ FIELDS: tuple[Field, ...] = (
           lower=0.0, lower_open=False, required=False, default="0 W"),
     # -- requirements ----------------------------------------------------
     Field(("requirements", "range"), "Driving range at constant speed", "d", "length",
-          f"{P} eqs. 6-16; Fig. 2", "Required distance on one charge at the range speed", **POS),
+          f"{P} eqs. 6-16; Fig. 2", "Required distance on one charge at the range speed", **POS, required=False),
     Field(("requirements", "range_speed"), "Speed for the range requirement", "V_d", "speed",
-          f"{P} Fig. 2: 40 mph", "Constant speed at which the range is driven", **POS),
+          f"{P} Fig. 2: 40 mph", "Constant speed at which the range is driven", **POS, required=False),
     Field(("requirements", "average_grade"), "Average slope of the trip", "theta*", "angle",
-          f"{P} eq. 6: sin(theta*) = dh/d", "Average slope of the trip, from the elevation change", **GRADE),
+          f"{P} eq. 6: sin(theta*) = dh/d", "Average slope of the trip, from the elevation change", **GRADE, required=False),
     Field(("requirements", "cruise_speed"), "Maximum cruise speed", "V_max", "speed", f"{P} Sec. II: 80 mph",
           "Highest speed the vehicle must hold indefinitely (rated power)", **POS),
     Field(("requirements", "zero_to_sixty"), "0-60 mph time", "t_60", "time", f"{P} Sec. III: 10 s",
@@ -203,6 +203,11 @@ GRID_INPUTS = (
 )
 #: The measured road load (vehicle.road_load), inputs of the 0-60 grid too for a vehicle that gives it
 #: instead of vehicle.drag_coefficient and vehicle.rolling_resistance_coefficient.
+#: Inputs of the range model (eqs. 6-16) and nothing else: all four or none (none only with a motor, a
+#: dynamics-only study; issue 12 item 6). The loader enforces it (``loader._check_range``).
+RANGE_INPUTS = ("battery_specific_energy", "requirements_range", "requirements_range_speed",
+                "requirements_average_grade")
+
 ROAD_LOAD_INPUTS = ("vehicle_road_load_a", "vehicle_road_load_b", "vehicle_road_load_c", "vehicle_road_load_test_mass")
 
 STUDY_DEFAULTS = {
@@ -290,6 +295,12 @@ class Inputs:
         """Whether the file uses the issue-12 forms (a datasheet motor, a motor per axle or
         requirements.acceleration): then the Requirements sheet lists the acceleration targets."""
         return bool(self.powertrain_blocks)
+
+    @property
+    def has_range(self) -> bool:
+        """Whether the file gives the range model's inputs (:data:`RANGE_INPUTS`); a dynamics-only study
+        (a motor, no range inputs) does not."""
+        return "requirements_range" in self.items
 
     @property
     def si(self) -> dict:

@@ -16,7 +16,7 @@ from ..errors import InputError
 from . import powertrain_inputs, studies
 from .cycle_data import load_cycles
 from .inputs import (FIELDS, MOTOR_KEYS, REQUIREMENT_LISTS, SECTIONS, SPECIAL_KEYS, STUDY_DEFAULTS, STUDY_FIELDS, TOP_LEVEL,
-                     MAX_FIG2_RANGES,
+                     MAX_FIG2_RANGES, RANGE_INPUTS,
                      Field, InputItem, Inputs, MotorCurve, check_bounds, format_number, key_text, plain_number,
                      range_field, rear_drive_possible, suggest)
 from .limits import (MAX_DESCRIPTION_CHARS, MAX_MOTOR_ROWS, MAX_NAME_CHARS, MAX_NOTES_CHARS, MOTOR_MAX_SPEED,
@@ -236,6 +236,7 @@ def from_data(data, lines=None, source=None, base_dir=None) -> Inputs:
                   "rear-wheel (and all-wheel) drive needs wheelbase > road_friction_coefficient * cg_height: otherwise the "
                   "front wheels lift before the rear tyres slip and eq. 23 does not apply")
     _load_motors(data, inputs, lines, err)
+    _check_range(data, inputs, err)
     _load_studies(data.get("studies"), inputs, lines, err)
     inputs.cycles, inputs.cycle_specs, inputs.range_cycle = load_cycles(
         data.get("cycles"), data["requirements"].get("range_cycle"), err, base_dir)
@@ -302,6 +303,27 @@ def _load_sub_block(block, path, known, inputs: Inputs, lines, err):
 
 #: The paper's road-load terms that a measured vehicle.road_load replaces (frontal_area stays, for eq. 19).
 PAPER_ROAD_LOAD_KEYS = ("drag_coefficient", "rolling_resistance_coefficient")
+
+
+def _check_range(data: dict, inputs: Inputs, err):
+    """The range model's inputs (RANGE_INPUTS): all of them, or none in a file with a motor (a dynamics-only
+    study: the range sheets and rows then say why they are empty)."""
+    fields = {f.name: f for f in FIELDS}
+    missing = [fields[n] for n in RANGE_INPUTS if n not in inputs.items]
+    if not missing:
+        return
+    if len(missing) == len(RANGE_INPUTS) and inputs.motors:
+        if data.get("cycles"):
+            raise err(("cycles",), "drive cycles need the range model's inputs (battery.specific_energy, "
+                      "requirements.range, requirements.range_speed, requirements.average_grade)")
+        return
+    if len(missing) == len(RANGE_INPUTS):
+        raise err(missing[0].path, "missing required key (a file without a motor is a range study: it needs "
+                  "battery.specific_energy, requirements.range, requirements.range_speed and "
+                  "requirements.average_grade)")
+    raise err(missing[0].path, "missing required key: the range model (eqs. 6-16) needs battery.specific_energy, "
+              "requirements.range, requirements.range_speed and requirements.average_grade; give all four, or "
+              "none of them for a dynamics-only study")
 
 
 def _check_road_load(vehicle: dict, inputs: Inputs, err):

@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .inputs import FIELDS, GRID_INPUTS, ROAD_LOAD_INPUTS, check_bounds, plain_number, suggest
+from .inputs import FIELDS, GRID_INPUTS, RANGE_INPUTS, ROAD_LOAD_INPUTS, check_bounds, plain_number, suggest
 from .limits import MAX_NAME_CHARS, MAX_SWEEPS, text_problem
 from .units import UnitProblem, parse_quantity
 
@@ -49,6 +49,9 @@ OUTPUTS = {
     "range_required_specific_energy": ("Minimum specific energy (eq. 16)", "MJ/kg", "steady",
                                        ("<=", "battery_specific_energy/1000000")),
 }
+#: Outputs of the range model (they need RANGE_INPUTS).
+RANGE_OUTPUTS = ("range_trip_energy", "range_max_distance", "range_required_battery_mass",
+                 "range_required_specific_energy")
 DEFAULT_SENSITIVITY_OUTPUTS = ("zero_to_sixty_time", "cruise_motor_power", "range_max_distance")
 TORQUE_SCALE = "motor.torque_scale"          # pseudo-input of the dynamic studies
 MAX_LIVE_CELLS = 2500                        # steady-state tables: one long formula per cell
@@ -151,6 +154,10 @@ def load(block, inputs, lines, err):
         if output not in OUTPUTS:
             raise err(path + ("output",), f"unknown output {output!r}{suggest(str(output), OUTPUTS)}")
         kind = OUTPUTS[output][2]
+        if output in RANGE_OUTPUTS and not inputs.has_range:
+            raise err(path + ("output",), f"{output} is an output of the range model (eqs. 6-16), which this "
+                                          "file leaves out: give battery.specific_energy, requirements.range, "
+                                          "requirements.range_speed and requirements.average_grade")
         if kind == "dynamic" and inputs.motor is None and not inputs.motors:
             inputs.warnings.append(f"studies.sweeps[{i}]: {output} needs the motor section (the dynamic model); "
                                    "study skipped")
@@ -175,6 +182,8 @@ def load(block, inputs, lines, err):
                 raise err(apath + ("input",), f"unknown input {key!r}{suggest(str(key), fields)}")
             else:
                 f = fields[key]
+                if f.name in RANGE_INPUTS and not inputs.has_range:
+                    raise err(apath + ("input",), f"{key} is not given in this file (a dynamics-only study)")
                 if kind == "dynamic" and f.name not in dynamic_names():
                     raise err(apath + ("input",), f"{key} does not enter the 0-60 run; sweep a steady-state "
                                                   "output over it instead")
@@ -238,6 +247,11 @@ def load(block, inputs, lines, err):
                 raise err(path + ("outputs",), f"unknown output {o!r}{suggest(str(o), OUTPUTS)}")
         if inputs.motor is None and not inputs.motors:
             outs = [o for o in outs if OUTPUTS[o][2] == "steady"]
+        if not inputs.has_range:                # a dynamics-only study: no range outputs
+            if sens.get("outputs") and (gone := [o for o in outs if o in RANGE_OUTPUTS]):
+                raise err(path + ("outputs",), f"{gone[0]} is an output of the range model (eqs. 6-16), which "
+                                               "this file leaves out")
+            outs = [o for o in outs if o not in RANGE_OUTPUTS]
         ins = sens.get("inputs")
         if ins is None:
             names = default_sensitivity_inputs(inputs)
@@ -248,6 +262,8 @@ def load(block, inputs, lines, err):
             for k in ins:
                 if k not in fields:
                     raise err(path + ("inputs",), f"unknown input {k!r}{suggest(str(k), fields)}")
+                if fields[k].name in RANGE_INPUTS and not inputs.has_range:
+                    raise err(path + ("inputs",), f"{k} is not given in this file (a dynamics-only study)")
                 names.append(fields[k].name)
         specs.sensitivity = Sensitivity(float(step), tuple(outs), tuple(names))
     return specs

@@ -43,7 +43,7 @@ def compute_models(inp, progress=None, no_limit=False) -> Models:
     if est is not None:
         check_study_budget(est.dynamic_points, est.live_cells, est.seconds, no_limit)
     results = steady.steady_state(inp.si)
-    if not results["range_road_load"] > 0:
+    if "range_road_load" in results and not results["range_road_load"] > 0:
         raise InputError("requirements.average_grade",
                          f"the trip descends so steeply that its road load is {results['range_road_load']:.0f} N "
                          "at the range speed; the range model (eqs. 6-16) needs a positive road load",

@@ -32,6 +32,25 @@ def infeasible_text(bound_m: float) -> str:
     return f"infeasible: range exceeds the {bound_m / 1000:.0f} km bound"
 
 
+#: Results of the range model (eqs. 6-16 and the Requirements sheet's range rows): they exist only when the
+#: file gives the range inputs (:data:`evbook.io.inputs.RANGE_INPUTS`); a dynamics-only study has none of them.
+RANGE_RESULTS = frozenset((
+    "range_drag_force", "range_grade_force", "range_road_load", "trip_energy", "available_energy", "max_distance",
+    "resistance_per_mass", "range_feasible", "distance_bound", "required_battery_mass", "required_specific_energy",
+    "range_trip_energy", "range_max_distance", "range_distance_bound", "range_required_battery_mass",
+    "range_required_specific_energy", "cand_energy", "margin_energy", "status_energy", "target_range_km",
+    "margin_max_distance", "status_max_distance", "margin_distance_bound", "status_distance_bound",
+    "cand_battery_mass", "margin_battery_mass", "status_battery_mass", "cand_specific_energy",
+    "margin_specific_energy", "status_specific_energy",
+))
+
+#: Stand-ins for the range inputs of a dynamics-only study: the other results are computed by the same lines
+#: and every result that uses them (RANGE_RESULTS) is dropped (tests/test_dynamics_only.py: the results
+#: kept do not move when the stand-ins do).
+RANGE_STAND_INS = {"battery_specific_energy": 5e5, "requirements_range": 1e5, "requirements_range_speed": 20.0,
+                   "requirements_average_grade": 0.0}
+
+
 def steady_state(si: dict) -> dict:
     """Evaluate equations 1-16 and the cruise requirements.
 
@@ -45,8 +64,13 @@ def steady_state(si: dict) -> dict:
     dict
         Intermediate and final results by name, in SI (N, W, J, m, kg, J/kg)
         unless the name is one of the output names (see
-        :data:`evbook.model.equations.OUTPUTS`, with their units).
+        :data:`evbook.model.equations.OUTPUTS`, with their units). Without
+        ``requirements_range`` (a dynamics-only study) the keys of
+        :data:`RANGE_RESULTS` are absent.
     """
+    if "requirements_range" not in si:           # no range model (issue 12 item 6)
+        full = steady_state({**si, **RANGE_STAND_INS})
+        return {k: v for k, v in full.items() if k not in RANGE_RESULTS}
     g = si["environment_gravity"]
     rho = si["environment_air_density"]
     # the road load, from C_D, A and f_r (eqs. 2-3) or measured (vehicle.road_load, evbook.physics.coastdown)

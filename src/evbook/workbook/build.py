@@ -36,19 +36,22 @@ class BuildReport:
         lines.append(f"  cruise motor power      {r['cruise_motor_power']:10.2f} kW")
         lines.append(f"  cruise battery power    {r['cruise_battery_power']:10.2f} kW")
         lines.append(f"  cruise battery current  {r['cruise_battery_current']:10.1f} A")
-        lines.append(f"  trip energy             {r['range_trip_energy']:10.2f} kWh")
-        dist = r["range_max_distance"]
-        lines.append(f"  max distance            {dist:10.1f} km" if isinstance(dist, float)
-                     else f"  max distance            {dist}")
-        bound = r["range_distance_bound"]
-        lines.append(f"  distance bound          {bound:10.0f} km" if isinstance(bound, float)
-                     else f"  distance bound          {bound}")
-        mass = r["range_required_battery_mass"]
-        lines.append(f"  battery mass needed     {mass:10.1f} kg" if isinstance(mass, float)
-                     else f"  battery mass needed     {mass}")
-        dse = r["range_required_specific_energy"]
-        lines.append(f"  specific energy needed  {dse:10.4f} MJ/kg" if isinstance(dse, float)
-                     else f"  specific energy needed  {dse}")
+        if "range_trip_energy" not in r:
+            lines.append("  range                   not computed: no range inputs (a dynamics-only study)")
+        else:
+            lines.append(f"  trip energy             {r['range_trip_energy']:10.2f} kWh")
+            dist = r["range_max_distance"]
+            lines.append(f"  max distance            {dist:10.1f} km" if isinstance(dist, float)
+                         else f"  max distance            {dist}")
+            bound = r["range_distance_bound"]
+            lines.append(f"  distance bound          {bound:10.0f} km" if isinstance(bound, float)
+                         else f"  distance bound          {bound}")
+            mass = r["range_required_battery_mass"]
+            lines.append(f"  battery mass needed     {mass:10.1f} kg" if isinstance(mass, float)
+                         else f"  battery mass needed     {mass}")
+            dse = r["range_required_specific_energy"]
+            lines.append(f"  specific energy needed  {dse:10.4f} MJ/kg" if isinstance(dse, float)
+                         else f"  specific energy needed  {dse}")
         if self.dynamic is not None:
             run = self.dynamic.run
             t = f"{run.time_to_60:10.2f} s" if run.reached else f"  {self.dynamic.time_text}"
@@ -152,7 +155,7 @@ def build_workbook(input_file=None, output=None, *, from_book=None, force=False,
     warnings = list(inp.warnings) + cleaned
     if backup is not None:
         warnings.append(f"replaced {out}; the previous file is kept as {backup}")
-    if not results["range_feasible"]:
+    if not results.get("range_feasible", True):
         warnings.append(f"requirements.range: {results['range_required_battery_mass']}; no battery mass reaches it")
     if dynamic is not None and not dynamic.run.reached:
         warnings.append(f"0-60 mph: {dynamic.time_text}")

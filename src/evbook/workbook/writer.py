@@ -252,6 +252,10 @@ class Writer:
         for block, items in equations.blocks(self.measured_road_load):
             ws.write_string(row, 0, block, b.f_subtitle)
             row += 1
+            if not self.inputs.has_range and all(e.name in steady.RANGE_RESULTS for e in items):
+                ws.write_string(row, 0, equations.NO_RANGE_WORDS, b.f_name)    # a dynamics-only study
+                row += 2
+                continue
             for e in items:
                 ws.write_string(row, 0, e.label, b.f_text)
                 ws.write_string(row, 1, e.symbol, b.f_text)
@@ -292,7 +296,7 @@ class Writer:
         row += 1
         kw_hp = f"/{constant(W_PER_HP / 1000, 15)}"
         cruise_target = self.typed_target("requirements_cruise_speed")     # in the unit typed (issue 9)
-        range_target = self.typed_target("requirements_range")
+        range_target = self.typed_target("requirements_range") if self.inputs.has_range else None
         rows = [
             ("Maximum cruise speed", cruise_target, "cruise_motor_power", "Rated motor power (eq. 4)",
              REQUIREMENT_FORMULAS["cruise_motor_power"], "kW", (kw_hp, "hp"), None, None, None, "no motor rating given"),
@@ -348,6 +352,8 @@ class Writer:
               '"FAIL"),IF(N(range_road_load)<=0,"PASS","FAIL"))'),
              "battery.specific_energy"),
         ]
+        if not self.inputs.has_range:          # a dynamics-only study: the range rows say why below
+            rows = [x for x in rows if x[2] not in steady.RANGE_RESULTS]
         if self.dynamic is not None:
             rows += self._dynamic_requirement_rows(kw_hp)
         r = {**r, **self.shown}
@@ -395,6 +401,9 @@ class Writer:
             self.req_rows[name] = row
             row += 1
         row += 1
+        if not self.inputs.has_range:
+            ws.write_string(row, 0, f"Driving range: {equations.NO_RANGE_WORDS}", b.f_name)
+            row += 1
         ws.write_string(row, 0, "The maximum cruise speed sets the rated (continuous) motor and battery power; "
                         "the 0-60 mph time sets the peak power (Dynamic sheet).", b.f_name)
         row += 1
@@ -450,7 +459,13 @@ class Writer:
         ws.set_column("A:A", 12)
         ws.set_column("B:L", 14)
         row = 3
-        end = self._fig2(row)
+        if self.inputs.has_range:
+            end = self._fig2(row)
+        else:                                  # a dynamics-only study: Fig. 2 is the range model
+            self.ws_sweeps.write_string(row, 0, "Figure 2: minimum battery mass vs specific energy (eq. 16)",
+                                        self.b.f_subtitle)
+            self.ws_sweeps.write_string(row + 1, 0, equations.NO_RANGE_WORDS, self.b.f_name)
+            end = row + 1
         ws.keep_together.append((row, end))
         row = end + 2
         end = self._fig3(row)
@@ -681,7 +696,7 @@ class Writer:
             checks.append((f"Input {item.field.key} is valid", _validity_formula(item.name, item.field, unit_cell,
                                                                                   item.unit),
                            _validity_value(item), what))
-        closes = steady.closures(self.si, r)
+        closes = steady.closures(self.si, r) if self.inputs.has_range else None
         if self.measured_road_load:
             checks.append(("Measured road load A + B V + C V^2 is positive at every speed",
                            "=OR(vehicle_road_load_b>=0,vehicle_road_load_b^2<4*vehicle_road_load_a*vehicle_road_load_c)",
@@ -703,7 +718,7 @@ class Writer:
              "=IF(ISNUMBER(max_distance),(trip_energy<=available_energy)=(max_distance>=requirements_range),TRUE)",
              closes["verdicts_agree"],
              "E <= E_T exactly when d_max >= d"),
-        ]
+        ] if closes is not None else []     # no range closures in a dynamics-only study
         if self.dynamic is not None:
             checks.append(("Python-computed results are up to date with the inputs", "=NOT(dynamic_results_stale)",
                            True, "FALSE after editing an input of the dynamic model: rerun evbook build --from "

@@ -139,10 +139,11 @@ def _supplier_block(w, row):
          ("=peak_battery_power", run.peak_battery_power / 1000), "kW"),
         ("Battery", "Current at the pack voltage", ("=cruise_battery_current", r["cruise_battery_current"]),
          ("=peak_battery_current", run.peak_battery_current), "A"),
-        ("Battery", "Energy for the range (at the wheels / eta)",
-         ("=range_trip_energy/drivetrain_efficiency", r["range_trip_energy"] / si["drivetrain_efficiency"]),
-         None, "kWh"),
     ]
+    if "range_trip_energy" in r:                  # not in a dynamics-only study (no range inputs)
+        rows.append(("Battery", "Energy for the range (at the wheels / eta)",
+                     ("=range_trip_energy/drivetrain_efficiency", r["range_trip_energy"] / si["drivetrain_efficiency"]),
+                     None, "kWh"))
     for comp, qty, rated, peak, unit in rows:
         ws.write_string(row, 0, comp, b.f_text)
         ws.write_string(row, 3, qty, b.f_text)

@@ -11,6 +11,7 @@ when their inputs change).
 
 from __future__ import annotations
 
+from ...model.equations import NO_RANGE_WORDS
 from .. import numformat
 from ..layout import SHEET_SUMMARY
 
@@ -42,6 +43,8 @@ def write_summary(w):
             ("Driving range", "requirements_range", "Requirements, Sweeps (Fig. 2)"),
             ("at the constant speed", "requirements_range_speed", "eqs. 6-16"),
             ("on an average slope of", "requirements_average_grade", "eq. 6")]
+    if not w.inputs.has_range:              # a dynamics-only study
+        reqs = reqs[:1]
     if w.dynamic is not None:
         reqs.append(("0-60 mph time", "requirements_zero_to_sixty", "Dynamic (Figs. 8, 9)"))
     for label, name, where in reqs:
@@ -58,11 +61,12 @@ def write_summary(w):
                              "Set by"]):
         ws.write_string(row, col, h, b.f_header)
     row += 1
-    range_f, range_v, range_unit, range_fmt = _typed(w, "requirements_range")
-    item = w.inputs.items["requirements_range"]
-    factor = item.factor if item.unit else 1.0
-    dist_v = r["range_max_distance"]
-    dist_value = dist_v * 1000 / factor if isinstance(dist_v, float) else dist_v
+    if w.inputs.has_range:
+        range_f, range_v, range_unit, range_fmt = _typed(w, "requirements_range")
+        item = w.inputs.items["requirements_range"]
+        factor = item.factor if item.unit else 1.0
+        dist_v = r["range_max_distance"]
+        dist_value = dist_v * 1000 / factor if isinstance(dist_v, float) else dist_v
     rows = [
         # label, (formula, value), unit, candidate (formula, value) or None, cand unit, status name, set by
         ("Rated motor power (eq. 4)", ("=cruise_motor_power", r["cruise_motor_power"]), "kW", None, "", None,
@@ -92,7 +96,7 @@ def write_summary(w):
         rows.append(("Battery power for the 0-60 target", ("=zero_to_sixty_required_battery_power", pv), "kW",
                      ("=battery_max_power/1000", si["battery_max_power"] / 1000), "kW",
                      "req_status_zero_to_sixty_required_battery_power", "0-60 mph time"))
-    rows += [
+    rows += [] if not w.inputs.has_range else [
         ("Battery energy for the range (at the wheels)", ("=range_trip_energy", r["range_trip_energy"]), "kWh",
          ("=req_cand_energy", r["cand_energy"]), "kWh", "req_status_energy", "driving range"),
         ("Battery mass for the range (eq. 15)",
@@ -144,17 +148,21 @@ def write_summary(w):
         ws.write_string(row, 6, "0-60 mph time, maximum cruise speed", b.f_name)
         row += 1
     # vehicle-level results against the vehicle requirements
-    ws.write_string(row, 0, "Range with the candidate battery (eq. 11)", b.f_text)
-    b.formula(ws, row, 1, range_f, range_v, range_fmt)
-    ws.axis_cells.add((row, 1))
-    ws.write_string(row, 2, range_unit, b.f_text)
-    b.formula(ws, row, 3, f"=IF(ISNUMBER(range_max_distance),range_max_distance*1000/{factor!r},"
-                          "range_max_distance)", dist_value, b.f_formula)
-    ws.write_string(row, 4, range_unit, b.f_text)
-    b.formula(ws, row, 5, "=req_status_max_distance", r["status_max_distance"], b.f_check)
-    b.colour_status(ws, row, 5)
-    ws.write_string(row, 6, "driving range", b.f_name)
-    row += 1
+    if not w.inputs.has_range:
+        ws.write_string(row, 0, f"Driving range: {NO_RANGE_WORDS}", b.f_name)
+        row += 1
+    else:
+        ws.write_string(row, 0, "Range with the candidate battery (eq. 11)", b.f_text)
+        b.formula(ws, row, 1, range_f, range_v, range_fmt)
+        ws.axis_cells.add((row, 1))
+        ws.write_string(row, 2, range_unit, b.f_text)
+        b.formula(ws, row, 3, f"=IF(ISNUMBER(range_max_distance),range_max_distance*1000/{factor!r},"
+                              "range_max_distance)", dist_value, b.f_formula)
+        ws.write_string(row, 4, range_unit, b.f_text)
+        b.formula(ws, row, 5, "=req_status_max_distance", r["status_max_distance"], b.f_check)
+        b.colour_status(ws, row, 5)
+        ws.write_string(row, 6, "driving range", b.f_name)
+        row += 1
     if w.dynamic is not None:
         formula, value, unit, fmt = _typed(w, "requirements_zero_to_sixty")
         ws.write_string(row, 0, "0-60 mph time (eqs. 17-23)", b.f_text)
