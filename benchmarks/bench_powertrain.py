@@ -72,6 +72,9 @@ def main():
     print("single 50-70 mph run ", describe(timed(lambda: pt.acceleration_runs(awd, P, 50 * 0.44704,
                                                                               70 * 0.44704), 50 * args.runs)))
     print("single F-150 run     ", describe(timed(lambda: pt.acceleration_runs(si, one), 50 * args.runs)))
+    # the run the Dynamic and Trace sheets show (physics.powertrain_run: the time plus the trace every 0.05 s)
+    from evbook.physics.powertrain_run import zero_to_sixty
+    print("AWD run with trace   ", describe(timed(lambda: zero_to_sixty(awd, P, 0.05), 10 * args.runs)))
     mass = np.linspace(200.0, 900.0, 100)[:, None]
     ratio = np.linspace(6.0, 12.0, 100)[None, :]
 
