@@ -3,8 +3,8 @@
 Steady-state outputs come from :func:`evbook.physics.steady.steady_state`
 (point by point; the workbook writes them as live formulas with these values
 cached), dynamic outputs from the vectorised integrator
-(:func:`evbook.physics.grid.zero_to_sixty_grid`, or the powertrain integrator)
-for sweeps and for the sensitivity study (all its points in one call).
+(:func:`evbook.physics.grid.zero_to_sixty_grid`) for sweeps and from
+:func:`evbook.physics.dynamics.simulate_zero_to_sixty` for sensitivity.
 """
 
 from __future__ import annotations
@@ -77,11 +77,12 @@ def sensitivity_values(inputs, spec: Sensitivity, progress=None):
         kind = OUTPUTS[output][2]
         rows = []
         if kind == "dynamic":
-            names = [n for n in spec.inputs if n in dynamic_names()]
-            values = _dynamic_sensitivity(si, _motor(inputs), output, names, spec.step)
-            base = values[0]
-            for i, n in enumerate(names):
-                rows.append((n, base, values[1 + 2 * i], values[2 + 2 * i]))
+            base = _dynamic_one(si, _motor(inputs), output, {})
+            for n in (n for n in spec.inputs if n in dynamic_names()):
+                # the same integrator as the base value, so that an input without effect shows exactly 0 %
+                low = _dynamic_one(si, _motor(inputs), output, {n: si[n] * (1 - spec.step)})
+                high = _dynamic_one(si, _motor(inputs), output, {n: si[n] * (1 + spec.step)})
+                rows.append((n, base, low, high))
                 if progress:
                     progress(1)
         else:
@@ -94,45 +95,28 @@ def sensitivity_values(inputs, spec: Sensitivity, progress=None):
     return result
 
 
-def _dynamic_sensitivity(si, motor, output, names, step) -> list:
-    """A dynamic output at the base point and at -step/+step of each input, in one vectorised run.
-
-    Point 0 is the base; points 1 + 2i and 2 + 2i change input ``names[i]`` by
-    the factor (1 - step) and (1 + step), every other input at its base value.
-    All points go through the same integrator (the vectorised one of the
-    sweeps, :func:`evbook.physics.grid.zero_to_sixty_grid`, or the powertrain
-    one), so an input without effect shows exactly 0 %. A point the
-    integrator refuses (contradictory inputs) makes the whole batch fall back
-    to one run per point, where that point alone is nan.
-    """
-    n_points = 1 + 2 * len(names)
-    overrides = {}
-    for i, n in enumerate(names):
-        column = np.full(n_points, float(si[n]))
-        column[1 + 2 * i] = si[n] * (1 - step)
-        column[2 + 2 * i] = si[n] * (1 + step)
-        overrides[n] = column
-    try:
-        out = np.asarray(_dynamic_values(si, motor, output, overrides), dtype=float)
-        return [float(v) for v in np.broadcast_to(out, (n_points,))]
-    except ValueError:
-        points = [{}]
-        for i, n in enumerate(names):
-            points += [{n: float(overrides[n][1 + 2 * i])}, {n: float(overrides[n][2 + 2 * i])}]
-        return [_batch_one(si, motor, output, p) for p in points]
-
-
-def _batch_one(si, motor, output, overrides):
-    """One point of :func:`_dynamic_sensitivity`'s fallback, through the same vectorised integrator."""
-    try:
-        return float(np.asarray(_dynamic_values(si, motor, output, overrides), dtype=float))
-    except ValueError:
-        return math.nan
-
-
 def _motor(inputs):
     """The paper's motor table, or the issue-12 powertrain when there is none."""
     return inputs.motor if inputs.motor is not None else powertrain_of(inputs)
+
+
+def _dynamic_one(si, motor, output, overrides):
+    if isinstance(motor, pt.Powertrain):
+        try:
+            return float(_powertrain_values(si, motor, output, overrides))
+        except ValueError:
+            return math.nan
+    try:
+        run = dynamics.simulate_zero_to_sixty({**si, **overrides}, motor)
+    except ValueError:
+        return math.nan
+    if output == "zero_to_sixty_time":
+        return run.time_to_60 if run.reached else math.nan
+    if output == "peak_battery_power":
+        return run.peak_battery_power / 1000
+    if output == "traction_limited_share":
+        return run.traction_limited_share * 100
+    raise KeyError(output)
 
 
 def swing(row) -> float:
