@@ -17,9 +17,19 @@ them with Python to 1e-9.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 
-from ..physics.steady import DESCENDS_NONE, DESCENDS_UNLIMITED
+#: The words the formulas of eqs. 11, 14, 15 and 16 show where the quantity does not exist (the Python model
+#: has NaN there): the same text as the string literals of the Excel formulas below.
+DESCENDS_UNLIMITED = "unlimited: the trip descends (road load <= 0)"
+DESCENDS_NONE = "none needed: the trip descends (road load <= 0)"
+NO_BOUND = "none: the trip descends faster than rolling resistance"
+
+
+def infeasible_text(bound_m: float) -> str:
+    """The words of eq. 15 for a range at or beyond the eq. 14 bound ``bound_m`` [m] (as the formula's TEXT)."""
+    return f"infeasible: range exceeds the {bound_m / 1000:.0f} km bound"
 
 
 @dataclass(frozen=True)
@@ -130,7 +140,7 @@ EQUATIONS = (
              note='TRUE when some battery mass reaches the range'),
     Equation(RANGE, 'distance_bound', 'Range with an infinitely heavy battery', 'd_bound',
              '14', 'eq. 14: d_bound = eta D_se / (g (sin theta*+f_r))',
-             '=IF(resistance_per_mass>0,drivetrain_efficiency*battery_specific_energy/resistance_per_mass,"none: the trip descends faster than rolling resistance")',
+             '=IF(resistance_per_mass>0,drivetrain_efficiency*battery_specific_energy/resistance_per_mass,"' + NO_BOUND + '")',
              'm', 'energy.distance_bound'),
     Equation(RANGE, 'required_battery_mass', 'Minimum battery mass for the range', 'W_b,min',
              '15', 'eq. 15: W_b >= d (D_A + g(sin theta*+f_r) W0) / (eta D_se - d g(sin theta*+f_r))',
@@ -268,3 +278,31 @@ def markdown_table() -> str:
     for o in OUTPUTS:
         lines.append(f"| `{o.name}` (output) | {o.eq or '-'} | | {o.unit} | `{o.formula}` | `steady.steady_state` |")
     return "\n".join(lines) + "\n"
+
+
+#: {name: words} the formula shows where the Python value is NaN (the infeasible eq. 15 mass: :func:`infeasible_text`).
+_MISSING = {
+    "max_distance": DESCENDS_UNLIMITED, "range_max_distance": DESCENDS_UNLIMITED,                 # eq. 11
+    "distance_bound": NO_BOUND, "range_distance_bound": NO_BOUND,                                 # eq. 14
+    "required_specific_energy": DESCENDS_NONE, "range_required_specific_energy": DESCENDS_NONE,   # eq. 16
+}
+
+
+def missing_words(name: str, results: dict) -> str | None:
+    """Why the quantity ``name`` has no value, in the words its formula shows; None if it has one.
+
+    Parameters
+    ----------
+    name : str
+        A name of the equation table (:data:`EQUATIONS`, :data:`OUTPUTS`).
+    results : dict
+        :func:`evbook.physics.steady.steady_state` of the inputs (NaN where a quantity does not exist;
+        the eq. 15 words cite its ``distance_bound`` [m]).
+    """
+    value = results[name]
+    if isinstance(value, bool) or not math.isnan(value):
+        return None
+    if name in ("required_battery_mass", "range_required_battery_mass"):                       # eq. 15
+        bound = results["distance_bound"]
+        return infeasible_text(math.inf if math.isnan(bound) else bound)
+    return _MISSING.get(name)

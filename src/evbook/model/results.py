@@ -64,10 +64,8 @@ def steady_state_result(si: dict) -> SteadyState:
     eqs = equations.equations(coastdown.uses_measured_road_load(si))     # a measured road load adds rows
     rows = [(e.name, e.unit) for e in eqs] + [(o.name, o.unit) for o in equations.OUTPUTS]
     for name, unit in rows:
-        v = r[name]
         units[name] = unit
-        if isinstance(v, str):
-            values[name], reasons[name] = math.nan, v
-        else:
-            values[name] = float(v)
+        values[name] = float(r[name])                  # range_feasible: 1.0 or 0.0
+        if math.isnan(values[name]):
+            reasons[name] = equations.missing_words(name, r)
     return SteadyState(values, reasons, units)

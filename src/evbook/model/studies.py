@@ -10,7 +10,7 @@ cached), dynamic outputs from the vectorised integrator
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -20,8 +20,23 @@ from ..physics import powertrain as pt
 from .acceleration import powertrain_of
 
 
-def steady_value(si: dict, output: str):
+def steady_value(si: dict, output: str) -> float:
+    """The steady-state output ``output`` at the SI inputs ``si`` (NaN where it does not exist)."""
     return steady.steady_state(si)[output]
+
+
+def steady_point(si: dict, output: str, missing: dict, key) -> float:
+    """:func:`steady_value`; where it is NaN, the point's steady-state results go into ``missing[key]``.
+
+    The workbook says why in the words of the output's formula
+    (:func:`evbook.model.equations.missing_words`, which may cite the point's
+    eq. 14 bound), so the results of such a point are kept.
+    """
+    r = steady.steady_state(si)
+    value = r[output]
+    if isinstance(value, float) and math.isnan(value):
+        missing[key] = r
+    return value
 
 
 def _powertrain_values(si, powertrain, output, overrides):
@@ -49,8 +64,12 @@ def _dynamic_values(si, motor, output, overrides):
     raise KeyError(output)
 
 
-def sweep_values(inputs, sweep: Sweep) -> np.ndarray:
-    """Output values over the sweep's grid, shape (ny, nx) or (nx,); nan/text where not defined."""
+def sweep_values(inputs, sweep: Sweep, missing: dict | None = None) -> np.ndarray:
+    """Output values over the sweep's grid, shape (ny, nx) or (nx,); nan where not defined.
+
+    For a steady-state output, ``missing`` (if given) receives {grid index: the
+    point's steady-state results} of each NaN point.
+    """
     si = inputs.si
     axes = sweep.axes
     if sweep.kind == "dynamic":
@@ -61,18 +80,24 @@ def sweep_values(inputs, sweep: Sweep) -> np.ndarray:
         return _dynamic_values(si, _motor(inputs), sweep.output, overrides)
     shape = tuple(ax.points for ax in reversed(axes))
     out = np.empty(shape, dtype=object)
+    missing = {} if missing is None else missing
     for idx in np.ndindex(*shape):
         point = dict(si)
         for ax, k in zip(reversed(axes), idx):
             point[ax.name] = float(ax.si_values[k])
-        out[idx] = steady_value(point, sweep.output)
+        out[idx] = steady_point(point, sweep.output, missing, idx)
     return out
 
 
-def sensitivity_values(inputs, spec: Sensitivity, progress=None):
-    """{output: [(input name, base, low, high)]} for +-step on each input (Python)."""
+def sensitivity_values(inputs, spec: Sensitivity, progress=None, missing: dict | None = None):
+    """{output: [(input name, base, low, high)]} for +-step on each input (Python).
+
+    For a steady-state output, ``missing`` (if given) receives {(output, input
+    name, "-" or "+"): the point's steady-state results} of each NaN value.
+    """
     si = inputs.si
     result = {}
+    missing = {} if missing is None else missing
     for output in spec.outputs:
         kind = OUTPUTS[output][2]
         rows = []
@@ -88,8 +113,8 @@ def sensitivity_values(inputs, spec: Sensitivity, progress=None):
         else:
             base = steady_value(si, output)
             for n in spec.inputs:
-                low = steady_value({**si, n: si[n] * (1 - spec.step)}, output)
-                high = steady_value({**si, n: si[n] * (1 + spec.step)}, output)
+                low = steady_point({**si, n: si[n] * (1 - spec.step)}, output, missing, (output, n, "-"))
+                high = steady_point({**si, n: si[n] * (1 + spec.step)}, output, missing, (output, n, "+"))
                 rows.append((n, base, low, high))
         result[output] = rows
     return result
@@ -120,7 +145,7 @@ def _dynamic_one(si, motor, output, overrides):
 
 
 def swing(row) -> float:
-    """Largest |change| of a sensitivity row, for sorting (nan and text count as 0)."""
+    """Largest |change| of a sensitivity row, for sorting (nan counts as 0)."""
     _, base, low, high = row
     vals = [v for v in (low, high) if isinstance(v, float) and math.isfinite(v)]
     if not isinstance(base, float) or not math.isfinite(base) or not vals:
@@ -132,19 +157,24 @@ def swing(row) -> float:
 class StudyResults:
     """Python values of every study (computed by :func:`compute`)."""
 
-    sweeps: list              # arrays, one per sweep
+    sweeps: list              # arrays, one per sweep (NaN where an output does not exist)
     sensitivity: dict | None  # {output: rows}
+    #: the steady-state results of each point whose steady output is NaN (the workbook says why in words):
+    #: {sweep number: {grid index: results}}, and {(output, input name, "-"/"+"): results} of the sensitivity
+    sweeps_missing: dict = field(default_factory=dict)
+    sensitivity_missing: dict = field(default_factory=dict)
 
 
 def compute(inputs, progress=None) -> StudyResults:
     specs = inputs.studies
-    values = []
-    for sweep in specs.sweeps:
-        values.append(sweep_values(inputs, sweep))
+    values, sweeps_missing, sens_missing = [], {}, {}
+    for k, sweep in enumerate(specs.sweeps):
+        values.append(sweep_values(inputs, sweep, sweeps_missing.setdefault(k, {})))
         if progress:
             progress(1)
-    sens = sensitivity_values(inputs, specs.sensitivity, progress) if specs.sensitivity else None
-    return StudyResults(values, sens)
+    sens = (sensitivity_values(inputs, specs.sensitivity, progress, sens_missing) if specs.sensitivity
+            else None)
+    return StudyResults(values, sens, sweeps_missing, sens_missing)
 
 
 #: Measured costs (2-core machine, benchmarks/bench_limits.py): one design point of a dynamic

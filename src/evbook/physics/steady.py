@@ -9,6 +9,15 @@ spreadsheet engine must reproduce them from the formulas.
 Result keys that are also defined names in the workbook keep that name. SI
 inside, except the *output* values the Requirements sheet reports in the units
 of their contract (kW, A, kWh, km, kg, MJ/kg).
+
+Numbers only: a quantity that does not exist for the inputs is NaN (the
+maximum distance of eq. 11 and the specific energy of eq. 16 when the trip
+descends, the eq. 14 bound when the slope outweighs the rolling resistance,
+the eq. 15 battery mass beyond that bound), a margin that cannot be taken is
+NaN, and a verdict is a bool. ``range_feasible`` (eq. 14) and
+``range_road_load`` (> 0 or not, eq. 6) say why; the workbook layer turns
+them into the words and PASS/FAIL the cells show
+(:mod:`evbook.workbook.cell_values`).
 """
 
 from __future__ import annotations
@@ -20,16 +29,6 @@ import numpy as np
 from ..io.units import J_PER_KWH
 from . import coastdown, energy, roadload
 
-
-
-#: Words for eqs. 11 and 16 when the trip descends (road load over the trip <= 0).
-DESCENDS_UNLIMITED = "unlimited: the trip descends (road load <= 0)"
-DESCENDS_NONE = "none needed: the trip descends (road load <= 0)"
-
-
-def infeasible_text(bound_m: float) -> str:
-    """Words for a range at or beyond the eq. 14 bound (the cell shows this)."""
-    return f"infeasible: range exceeds the {bound_m / 1000:.0f} km bound"
 
 
 #: Results of the range model (eqs. 6-16 and the Requirements sheet's range rows): they exist only when the
@@ -62,9 +61,12 @@ def steady_state(si: dict) -> dict:
     Returns
     -------
     dict
-        Intermediate and final results by name, in SI (N, W, J, m, kg, J/kg)
-        unless the name is one of the output names (see
-        :data:`evbook.model.equations.OUTPUTS`, with their units). Without
+        Intermediate and final results by name, float in SI (N, W, J, m, kg,
+        J/kg) unless the name is one of the output names (see
+        :data:`evbook.model.equations.OUTPUTS`, with their units); NaN where
+        a quantity does not exist (see the module docstring);
+        ``range_feasible`` and the ``status_*`` verdicts of the Requirements
+        sheet are bool, its ``margin_*`` NaN where the margin cannot be taken. Without
         ``requirements_range`` (a dynamics-only study) the keys of
         :data:`RANGE_RESULTS` are absent.
     """
@@ -105,15 +107,15 @@ def steady_state(si: dict) -> dict:
     r["trip_energy"] = energy.trip_energy(r["range_road_load"], d)                      # eqs. 6-7
     r["available_energy"] = energy.available_energy(dse, mb, eta)                       # eq. 8
     descends = not r["range_road_load"] > 0          # the trip's road load does no work: eqs. 11, 16 do not apply
-    r["max_distance"] = (DESCENDS_UNLIMITED if descends                                     # eq. 11
+    r["max_distance"] = (math.nan if descends                                                # eq. 11
                          else energy.max_distance(eta, mb, dse, r["range_road_load"]))
     r["resistance_per_mass"] = g * (math.sin(theta_avg) + fr)                          # eq. 13 term
     r["range_feasible"] = bool(d * r["resistance_per_mass"] < eta * dse)               # eq. 14
     bound = float(energy.distance_bound(eta, dse, fr, theta_avg, g))                   # eq. 14
-    r["distance_bound"] = bound if math.isfinite(bound) else "none: the trip descends faster than rolling resistance"  # eq. 14
+    r["distance_bound"] = bound if math.isfinite(bound) else math.nan                 # eq. 14: none when sin theta* + f_r <= 0
     mass_needed = float(energy.required_battery_mass(d, r["range_drag_force"], fr, theta_avg, m0, eta, dse, g))
-    r["required_battery_mass"] = mass_needed if r["range_feasible"] else infeasible_text(bound)   # eq. 15
-    r["required_specific_energy"] = DESCENDS_NONE if descends else float(energy.required_specific_energy(
+    r["required_battery_mass"] = mass_needed if r["range_feasible"] else math.nan     # eq. 15: none beyond the bound
+    r["required_specific_energy"] = math.nan if descends else float(energy.required_specific_energy(
         d, r["range_drag_force"], fr, theta_avg, m0, mb, eta, g))                      # eq. 16
 
     # outputs, in the units of the output-name contract
@@ -122,46 +124,43 @@ def steady_state(si: dict) -> dict:
     o["cruise_battery_power"] = r["cruise_battery_draw"] / 1000.0
     o["cruise_battery_current"] = r["cruise_battery_draw"] / si["battery_voltage"]
     o["range_trip_energy"] = r["trip_energy"] / J_PER_KWH
-    o["range_max_distance"] = r["max_distance"] / 1000.0 if not descends else r["max_distance"]
-    o["range_distance_bound"] = bound / 1000.0 if math.isfinite(bound) else r["distance_bound"]
+    o["range_max_distance"] = r["max_distance"] / 1000.0                   # NaN stays NaN
+    o["range_distance_bound"] = r["distance_bound"] / 1000.0
     o["range_required_battery_mass"] = r["required_battery_mass"]
-    o["range_required_specific_energy"] = (r["required_specific_energy"] / 1e6 if not descends
-                                           else r["required_specific_energy"])
+    o["range_required_specific_energy"] = r["required_specific_energy"] / 1e6
     r.update(o)
     r.update(_requirement_checks(si, r))
     return r
 
 
 def _requirement_checks(si, r) -> dict:
-    """Candidate values, margins and PASS/FAIL of the Requirements sheet."""
+    """Candidate values, margins (NaN where none) and verdicts (bool) of the Requirements sheet."""
     out = {}
     feasible = r["range_feasible"]
-    status = lambda ok: "PASS" if ok else "FAIL"  # noqa: E731
     out["cand_battery_power"] = si["battery_max_power"] / 1000.0
     out["margin_battery_power"] = out["cand_battery_power"] - r["cruise_battery_power"]
-    out["status_battery_power"] = status(out["margin_battery_power"] >= 0)
+    out["status_battery_power"] = bool(out["margin_battery_power"] >= 0)
     out["cand_battery_current"] = si["battery_max_power"] / si["battery_voltage"]
     out["margin_battery_current"] = out["cand_battery_current"] - r["cruise_battery_current"]
-    out["status_battery_current"] = status(out["margin_battery_current"] >= 0)
+    out["status_battery_current"] = bool(out["margin_battery_current"] >= 0)
     out["cand_energy"] = r["available_energy"] / J_PER_KWH
     out["margin_energy"] = out["cand_energy"] - r["range_trip_energy"]
-    out["status_energy"] = status(out["margin_energy"] >= 0)
+    out["status_energy"] = bool(out["margin_energy"] >= 0)
     out["target_range_km"] = si["requirements_range"] / 1000.0
-    numeric = isinstance(r["range_max_distance"], float)     # words when the trip descends: any range is met
-    out["margin_max_distance"] = r["range_max_distance"] - out["target_range_km"] if numeric else "n/a"
-    out["status_max_distance"] = status(out["margin_max_distance"] >= 0 if numeric else True)
-    out["margin_distance_bound"] = (r["range_distance_bound"] - out["target_range_km"]
-                                    if isinstance(r["range_distance_bound"], float) else "n/a")
-    out["status_distance_bound"] = status(feasible)
+    numeric = not math.isnan(r["range_max_distance"])     # NaN when the trip descends: any range is met
+    out["margin_max_distance"] = r["range_max_distance"] - out["target_range_km"] if numeric else math.nan
+    out["status_max_distance"] = bool(out["margin_max_distance"] >= 0 if numeric else True)
+    out["margin_distance_bound"] = r["range_distance_bound"] - out["target_range_km"]    # NaN without a bound
+    out["status_distance_bound"] = bool(feasible)
     out["cand_battery_mass"] = si["battery_mass"]
-    out["margin_battery_mass"] = (si["battery_mass"] - r["range_required_battery_mass"]) if feasible else "n/a"
-    out["status_battery_mass"] = status(r["max_distance"] >= si["requirements_range"] if numeric else True)
+    out["margin_battery_mass"] = (si["battery_mass"] - r["range_required_battery_mass"]) if feasible else math.nan
+    out["status_battery_mass"] = bool(r["max_distance"] >= si["requirements_range"] if numeric else True)
     out["cand_specific_energy"] = si["battery_specific_energy"] / 1e6
-    if isinstance(r["range_required_specific_energy"], float):
+    if not math.isnan(r["range_required_specific_energy"]):
         out["margin_specific_energy"] = out["cand_specific_energy"] - r["range_required_specific_energy"]
-        out["status_specific_energy"] = status(out["margin_specific_energy"] >= 0)
-    else:
-        out["margin_specific_energy"], out["status_specific_energy"] = "n/a", "PASS"
+        out["status_specific_energy"] = bool(out["margin_specific_energy"] >= 0)
+    else:                                                  # the trip descends: no energy is needed
+        out["margin_specific_energy"], out["status_specific_energy"] = math.nan, True
     return out
 
 
@@ -196,11 +195,11 @@ def closures(si: dict, r: dict) -> dict:
                                              * (si["vehicle_mass"] + mb_req)) - d) <= CLOSURE_RTOL * d
     else:
         closure15 = True
-    # a descending trip: eqs. 11 and 16 give words (the road-load check fails instead)
+    # a descending trip: eqs. 11 and 16 have no value (the road-load check fails instead)
     closure16 = (abs(eta * si["battery_mass"] * r["required_specific_energy"] / r["range_road_load"] - d)
-                 <= CLOSURE_RTOL * d) if isinstance(r["required_specific_energy"], float) else True
+                 <= CLOSURE_RTOL * d) if not math.isnan(r["required_specific_energy"]) else True
     agree = ((r["trip_energy"] <= r["available_energy"]) == (r["max_distance"] >= d)
-             if isinstance(r["max_distance"], float) else True)
+             if not math.isnan(r["max_distance"]) else True)
     return {"eq15_closes": bool(closure15), "eq16_closes": bool(closure16),
             "road_load_positive": bool(r["range_road_load"] > 0), "verdicts_agree": bool(agree)}
 

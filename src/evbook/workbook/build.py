@@ -11,6 +11,7 @@ from ..model.pipeline import compute_models
 from ..io.limits import MAX_EXISTING_BYTES
 from ..io.safefile import backup_path  # noqa: F401 - re-exported (the backup naming lives in io.safefile)
 from ..io.safefile import OutputLock, clean_stale, commit, read_existing, resolve_output
+from .cell_values import shown
 from .readback import input_differences, read_inputs
 from .writer import render
 
@@ -40,16 +41,16 @@ class BuildReport:
             lines.append("  range                   not computed: no range inputs (a dynamics-only study)")
         else:
             lines.append(f"  trip energy             {r['range_trip_energy']:10.2f} kWh")
-            dist = r["range_max_distance"]
+            dist = shown("range_max_distance", r)          # the words of its formula where the model has NaN
             lines.append(f"  max distance            {dist:10.1f} km" if isinstance(dist, float)
                          else f"  max distance            {dist}")
-            bound = r["range_distance_bound"]
+            bound = shown("range_distance_bound", r)
             lines.append(f"  distance bound          {bound:10.0f} km" if isinstance(bound, float)
                          else f"  distance bound          {bound}")
-            mass = r["range_required_battery_mass"]
+            mass = shown("range_required_battery_mass", r)
             lines.append(f"  battery mass needed     {mass:10.1f} kg" if isinstance(mass, float)
                          else f"  battery mass needed     {mass}")
-            dse = r["range_required_specific_energy"]
+            dse = shown("range_required_specific_energy", r)
             lines.append(f"  specific energy needed  {dse:10.4f} MJ/kg" if isinstance(dse, float)
                          else f"  specific energy needed  {dse}")
         if self.dynamic is not None:
@@ -156,7 +157,8 @@ def build_workbook(input_file=None, output=None, *, from_book=None, force=False,
     if backup is not None:
         warnings.append(f"replaced {out}; the previous file is kept as {backup}")
     if not results.get("range_feasible", True):
-        warnings.append(f"requirements.range: {results['range_required_battery_mass']}; no battery mass reaches it")
+        warnings.append(f"requirements.range: {shown('range_required_battery_mass', results)}; "
+                        "no battery mass reaches it")
     if dynamic is not None and not dynamic.run.reached:
         warnings.append(f"0-60 mph: {dynamic.time_text}")
     elif dynamic is not None and dynamic.run.time_to_60 > inp.si["requirements_zero_to_sixty"]:

@@ -30,6 +30,7 @@ from ..version import __version__
 from . import numformat
 from .book import COLOURS, Book, row_height
 from .build_record import write_record
+from .cell_values import NOT_AVAILABLE, shown_results, status_text
 from .layout import CHECKS, INPUTS, KEY, NAMES, letter
 from .layout import (SHEET_CALC, SHEET_CHECKS, SHEET_CYCLES, SHEET_DYN, SHEET_INPUTS, SHEET_KEY, SHEET_NAMES,
                      SHEET_REQ, SHEET_SENS, SHEET_STUDIES, SHEET_SUMMARY, SHEET_SWEEPS, SHEET_TRACE)
@@ -121,8 +122,9 @@ class Writer:
         self.cycles = cycles
         self.inputs = inputs
         self.si = inputs.si
-        self.r = results
-        self.shown: dict = {}             # model values turned into what the cells show (words for nan/bools)
+        self.model = results              # the steady-state model's numbers (NaN, bool)
+        self.r = shown_results(results)   # what the formula cells show: words for NaN, PASS/FAIL for verdicts
+        self.shown: dict = {}             # other model values turned into what the cells show
         self.dynamic = dynamic
         self.derived = derived
         self.studies = studies
@@ -419,7 +421,7 @@ class Writer:
         target = self.typed_target("requirements_zero_to_sixty")
         values = dyn.requirement_values(si)
         values["margin_time"] = _shown(values["margin_time"])
-        values["status_time"] = _status(values["status_time"])
+        values["status_time"] = status_text(values["status_time"])
         self.shown.update(values)
         req = "0-60 mph time"
         return [
@@ -696,7 +698,7 @@ class Writer:
             checks.append((f"Input {item.field.key} is valid", _validity_formula(item.name, item.field, unit_cell,
                                                                                   item.unit),
                            _validity_value(item), what))
-        closes = steady.closures(self.si, r) if self.inputs.has_range else None
+        closes = steady.closures(self.si, self.model) if self.inputs.has_range else None
         if self.measured_road_load:
             checks.append(("Measured road load A + B V + C V^2 is positive at every speed",
                            "=OR(vehicle_road_load_b>=0,vehicle_road_load_b^2<4*vehicle_road_load_a*vehicle_road_load_c)",
@@ -901,12 +903,7 @@ class Writer:
 
 def _shown(value):
     """A number as a cell shows it: ``"n/a"`` where the model has nan (the quantity does not exist)."""
-    return "n/a" if isinstance(value, float) and math.isnan(value) else value
-
-
-def _status(ok: bool) -> str:
-    """A requirement's verdict as the Status column shows it."""
-    return "PASS" if ok else "FAIL"
+    return NOT_AVAILABLE if isinstance(value, float) and math.isnan(value) else value
 
 
 def _conv_value(conv: str) -> float:

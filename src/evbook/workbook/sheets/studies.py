@@ -19,6 +19,7 @@ from ...io.inputs import format_number
 from ...io.studies import OUTPUTS, Sweep
 from ...physics import coastdown
 from ...model.studies import StudyResults, swing
+from ..cell_values import NOT_AVAILABLE, shown
 from ..layout import INPUTS, SHEET_INPUTS, SHEET_SENS, SHEET_STUDIES
 from .. import expand as expand_mod
 
@@ -113,7 +114,7 @@ def write_studies(w, res: StudyResults):
                           "(purple). Cells that fail the output's requirement are red and boxed.", b.f_name)
     row = 5
     for k, (sweep, values) in enumerate(zip(w.inputs.studies.sweeps, res.sweeps), start=1):
-        end = _sweep_block(w, k, sweep, values, row)
+        end = _sweep_block(w, k, sweep, values, row, res.sweeps_missing.get(k - 1, {}))
         w.ws_studies.keep_together.append((row, end))      # a study prints on one page
         row = end + 2
 
@@ -123,7 +124,7 @@ def _requirement_text(output):
     return "no requirement" if req is None else f"requirement: {output} {req[0]} {req[1]}"
 
 
-def _sweep_block(w, k, sweep: Sweep, values, row):
+def _sweep_block(w, k, sweep: Sweep, values, row, missing):
     b, ws = w.b, w.ws_studies
     label, unit, kind, req = OUTPUTS[sweep.output]
     ws.write_string(row, 0, f"Study {k}: {sweep.name}", b.f_subtitle)
@@ -146,7 +147,8 @@ def _sweep_block(w, k, sweep: Sweep, values, row):
             ws.write_number(row, 0, float(x), axis_fmt)
             ws.axis_cells.add((row, 0))
             ref = xl_rowcol_to_cell(row, 0, col_abs=True)
-            _value_cell(w, row, 1, sweep, {ax.name: ax.si_expression(ref)}, values[i], live, fmt_val)
+            _value_cell(w, row, 1, sweep, {ax.name: ax.si_expression(ref)}, values[i], live, fmt_val,
+                        missing.get((i,)))
             row += 1
         last = row - 1
         _requirement_rule(w, sweep, first, 1, last, 1, {ax.name: ax.si_expression(xl_rowcol_to_cell(first, 0,
@@ -186,7 +188,8 @@ def _sweep_block(w, k, sweep: Sweep, values, row):
         for j in range(x.points):
             xref = xl_rowcol_to_cell(header, 2 + j, row_abs=True)
             _value_cell(w, row, 2 + j, sweep, {x.name: x.si_expression(xref), y.name: y.si_expression(yref)},
-                        values[i, j] if isinstance(values, np.ndarray) else values[i][j], live, fmt_val)
+                        values[i, j] if isinstance(values, np.ndarray) else values[i][j], live, fmt_val,
+                        missing.get((i, j)))
         row += 1
     last = row - 1
     # green is the side that meets the requirement: low for a time (<=), high for a distance (>=)
@@ -232,11 +235,21 @@ def _requirement_line(w, sweep, row, first, last, axis_fmt):
     return line
 
 
-def _value_cell(w, row, col, sweep, subs, value, live, fmt):
+def _live_value(output, value, point):
+    """What a live steady-state study cell shows: the value, or where it is NaN the words its formula gives.
+
+    ``point`` is the steady-state results of that design point
+    (:attr:`evbook.model.studies.StudyResults.sweeps_missing`), None if not kept.
+    """
+    if isinstance(value, float) and not math.isfinite(value):
+        return shown(output, point) if point is not None else NOT_AVAILABLE
+    return value
+
+
+def _value_cell(w, row, col, sweep, subs, value, live, fmt, point=None):
     b, ws = w.b, w.ws_studies
     if live:
-        if isinstance(value, float) and not math.isfinite(value):
-            value = "n/a"
+        value = _live_value(sweep.output, value, point)
         b.formula(ws, row, col, "=" + expand_mod.expand(sweep.output, subs, _measured(w)), value,
                   fmt if not isinstance(value, str) else b.f_formula_gen)
         return
@@ -299,7 +312,7 @@ def write_sensitivity(w, res: StudyResults):
             base_ref = output
             for col, v, sign in ((3, low, "-"), (4, high, "+")):
                 if live:
-                    value = v if not (isinstance(v, float) and not math.isfinite(v)) else "n/a"
+                    value = _live_value(output, v, res.sensitivity_missing.get((output, name, sign)))
                     b.formula(ws, row, col, "=" + expand_mod.expand(
                         output, {name: f"({name}*(1{sign}studies_sensitivity_step))"}, _measured(w)), value,
                         b.f_formula if isinstance(value, float) else b.f_formula_gen)
