@@ -29,6 +29,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .roadload import grade_force
+
 
 def rolling_part(a, mass, test_mass):
     """Mass-proportional part of the measured road load (paper eq. 3).
@@ -262,6 +264,31 @@ def speed_dependent_force(si: dict, speed):
     if uses_measured_road_load(si):
         return speed_part(si["vehicle_road_load_b"], si["vehicle_road_load_c"], speed)
     return 0.5 * si["environment_air_density"] * speed**2 * si["vehicle_drag_coefficient"] * si["vehicle_frontal_area"]
+
+
+def steady_road_load(si: dict, speed, mass, grade):
+    """The road load at a steady speed on a grade from either kind of input (paper eqs. 1-3, the sum of eq. 4).
+
+    Parameters
+    ----------
+    si : dict
+        SI inputs (the paper's C_D, A, f_r or the measured ``vehicle_road_load_*``; ``environment_gravity``
+        [m/s^2], ``environment_air_density`` [kg/m^3]).
+    speed : float or array
+        V [m/s].
+    mass : float or array
+        W, the vehicle with its battery [kg].
+    grade : float or array
+        theta [rad], positive uphill.
+
+    Returns
+    -------
+    float or array
+        D_A + R_x + W_x [N]: :func:`speed_dependent_force` (eq. 2) + :func:`rolling_resistance` (eq. 3)
+        + W sin(theta) (eq. 1), summed in that order.
+    """
+    return (speed_dependent_force(si, speed) + rolling_resistance(si, mass)                  # eqs. 2-3
+            + grade_force(mass, si["environment_gravity"], grade))                          # eq. 1
 
 
 def rolling_resistance_coefficient(si: dict):

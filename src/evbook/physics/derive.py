@@ -56,7 +56,7 @@ from .dynamics import (
 )
 from .energy import total_mass
 from . import coastdown
-from .roadload import aerodynamic_lift, grade_force
+from .roadload import aerodynamic_lift
 from .steady import steady_state
 
 #: Relative tolerance of the derived 0-60 values (battery power, torque
@@ -163,10 +163,7 @@ def road_load_force(si, speed, grade):
     Eqs. 1 (W_x), 2 (D_A), 3 (R_x = f_r W, with the static weight as in the
     paper and in :mod:`evbook.physics.roadload`). Eq. 17 with a = 0.
     """
-    mass = _mass(si)
-    g = si["environment_gravity"]
-    return (coastdown.speed_dependent_force(si, speed) + coastdown.rolling_resistance(si, mass)   # eqs. 2-3
-            + grade_force(mass, g, grade))
+    return coastdown.steady_road_load(si, speed, _mass(si), grade)                        # eqs. 1-3
 
 
 def tractive_forces(si, motor, speed, grade):

@@ -232,9 +232,7 @@ def fig2_sweep(si: dict, ranges: list) -> dict:
 
 def _cruise_power(si: dict, speed, mass):
     """Road-load power [W] at ``speed`` [m/s] for ``mass`` [kg] on environment.grade (eqs. 1-4)."""
-    g = si["environment_gravity"]
-    load = (coastdown.speed_dependent_force(si, speed) + coastdown.rolling_resistance(si, mass)   # eqs. 2-3
-            + roadload.grade_force(mass, g, si["environment_grade"]))
+    load = coastdown.steady_road_load(si, speed, mass, si["environment_grade"])           # eqs. 1-3
     return roadload.road_load_power(load, speed)
 
 

@@ -20,8 +20,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import powertrain as pt
 from scipy.optimize import brentq
+
+from ..io.powertrain_inputs import AccelerationTarget
+from . import powertrain as pt
 
 #: Relative tolerance of the derived battery power and torque scale.
 XTOL = 1e-5
