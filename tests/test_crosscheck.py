@@ -22,6 +22,8 @@ from evbook.workbook.build import build_workbook
 from evbook.model.dynamic import DYNAMIC_INPUTS
 from evbook.verify.engines import (cached_values, compare, defined_names, is_error,
                             recalculate_formulas, recalculate_libreoffice)
+from evbook.workbook.cell_values import shown
+
 from vehicles import VEHICLES, variant, write_yaml
 
 RTOL = 1e-9   # the issue's agreement tolerance: both engines carry ~15 significant digits
@@ -66,9 +68,13 @@ EDITS = [
 
 
 def _expected_named(path, results, names):
-    """{(sheet, cell): Python value} for the defined names that are model results."""
+    """{(sheet, cell): what the cell shows for the Python value} for the defined names that are model results.
+
+    The model has numbers only (NaN where a quantity does not exist, e.g. the eq. 15 mass beyond the
+    eq. 14 bound); the cell shows its formula's words there (evbook.workbook.cell_values).
+    """
     dn = defined_names(path)
-    return {dn[n]: results[n] for n in names if n in dn}
+    return {dn[n]: shown(n, results) for n in names if n in dn}
 
 
 def _result_names(results):
