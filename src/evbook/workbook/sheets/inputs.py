@@ -1,0 +1,111 @@
+"""The Inputs sheet: every input as typed (value, unit), its SI value under its defined name, the YAML key, the source.
+
+The motor table and the study definitions follow the inputs (:mod:`.dynamic`, :mod:`.studies`); `evbook build --from` reads them back (:mod:`evbook.workbook.readback`) through :data:`evbook.workbook.layout.INPUTS`.
+"""
+
+from __future__ import annotations
+
+
+from xlsxwriter.utility import xl_rowcol_to_cell
+
+from ...io.inputs import InputItem, describe_bounds
+from ..layout import INPUTS
+from ..layout import SHEET_INPUTS
+from .dynamic import write_motor_inputs
+from .studies import write_definitions
+from ..formula_meaning import constant
+
+# ---------------------------------------------------------------------------
+
+def _si_formula(cell: str, item: InputItem) -> str:
+    """The SI value of an input cell as a formula of that cell."""
+    f = item.field
+    if f.dimension == "choice" or not item.unit:
+        return f"={cell}"
+    if item.slope:
+        return f"=ATAN({cell}*{constant(item.factor, 15)})"
+    if item.factor == 1.0:
+        return f"={cell}*1"
+    return f"={cell}*{constant(item.factor, 15)}"
+
+
+def _user_bounds_formula(cell: str, item: InputItem) -> str | None:
+    """Data-validation formula over the user's cell (bounds in the user's unit)."""
+    f = item.field
+    if f.dimension == "choice":
+        return None
+    conds = [f"ISNUMBER({cell})"]
+    if item.slope:
+        return f"=ISNUMBER({cell})"
+    factor = item.factor if item.unit else 1.0
+    for bound, is_open, op_open, op_closed in ((f.lower, f.lower_open, ">", ">="),
+                                               (f.upper, f.upper_open, "<", "<=")):
+        if bound is not None:
+            conds.append(f"{cell}{op_open if is_open else op_closed}{constant(bound / factor, 15)}")
+    if f.dimension == "count":
+        conds.append(f"{cell}=INT({cell})")
+    return f"=AND({','.join(conds)})"
+
+
+def write_inputs(w):
+    b, ws = w.b, w.ws_inputs
+    ws.set_column("A:A", 52)
+    ws.set_column("B:B", 10)
+    ws.set_column("C:C", 12)
+    ws.set_column("D:D", 11)
+    ws.set_column("E:E", 16)
+    ws.set_column("F:F", 9)
+    ws.set_column("G:G", 40)
+    ws.set_column("H:H", 46)
+    ws.write_string(3, 0, "Edit the yellow cells (column C, in the unit of column D). Column E converts to SI; "
+                    "its defined name is the YAML path joined by underscores.", b.f_name)
+    headers = ["Quantity", "Symbol", "Value (as given)", "Unit (as given)", "SI value", "SI unit",
+               "Defined name of the SI cell (YAML key, _ for .)", "Source in the paper"]
+    row = INPUTS.header_row
+    for col, h in enumerate(headers):
+        ws.write_string(row, col, h, b.f_header)
+    ws.freeze_panes(row + 1, 0)
+    row += 1
+    section = None
+    for item in w.inputs.all_items():
+        f = item.field
+        sec = f.path[0] if f.path[0] != "studies" else f"studies.{f.path[1]}"
+        if sec != section:
+            section = sec
+            ws.write_string(row, 0, sec, b.f_subtitle)
+            row += 1
+        _input_row(w, row, item)
+        row += 1
+    if w.inputs.motor is not None:
+        row = write_motor_inputs(w, row)
+    if w.inputs.studies is not None:
+        row = write_definitions(w, row)
+    w.inputs_end_row = row
+
+
+def _input_row(w, row: int, item: InputItem):
+    b, ws, c = w.b, w.ws_inputs, INPUTS
+    f = item.field
+    ws.write_string(row, c.quantity, f.label, b.f_text)
+    ws.write_string(row, c.symbol, f.symbol, b.f_text)
+    cell = xl_rowcol_to_cell(row, c.value)
+    if f.dimension == "choice":
+        ws.write_string(row, c.value, item.value, b.f_input_text)
+        ws.data_validation(row, c.value, row, c.value, {
+            "validate": "list", "source": list(f.choices),
+            "error_title": "Invalid input", "error_message": f"{f.key} must be one of {', '.join(f.choices)}"})
+    else:
+        ws.write_number(row, c.value, item.value, b.f_input)
+        vf = _user_bounds_formula(cell, item)
+        ws.data_validation(row, c.value, row, c.value, {
+            "validate": "custom", "value": vf, "ignore_blank": False,
+            "error_title": "Invalid input",
+            "error_message": f"{f.key} {describe_bounds(f)} (in {item.unit or 'plain numbers'})"[:255]})
+    ws.write_comment(row, c.value, f"{f.key}: {f.description}", {"x_scale": 2, "y_scale": 1})
+    ws.write_string(row, c.unit, item.unit, b.f_text)
+    b.formula(ws, row, c.si, _si_formula(cell, item), item.si, b.f_formula_gen, guard=None)  # =C7*0.45359237
+    ws.write_string(row, c.si_unit, item.si_unit, b.f_text)
+    ws.write_string(row, c.key, item.name, b.f_name)
+    ws.write_string(row, c.source, f.source, b.f_text)
+    b.define(item.name, SHEET_INPUTS, row, c.si, unit=item.si_unit)
+    w.input_cells[item.name] = (row, c.value)

@@ -1,0 +1,201 @@
+"""The Requirements sheet: vehicle requirements -> component requirements, the candidate, margin and PASS/FAIL.
+
+The output names (the contract of the README) are defined here; the derived requirements and the acceleration targets follow (:mod:`.derived`, :mod:`.acceleration`). Columns: :data:`evbook.workbook.layout.REQUIREMENTS`.
+"""
+
+from __future__ import annotations
+
+import math
+
+
+from ...io.units import KG_PER_LB, M_PER_MI, W_PER_HP
+from ...model import equations
+from ...model.equations import REQUIREMENT_FORMULAS
+from ...physics import steady
+from ..cell_values import NOT_AVAILABLE, status_text
+from ..layout import SHEET_REQ
+from .acceleration import write_acceleration
+from .derived import write_derived
+from ..formula_meaning import constant
+
+# ---------------------------------------------------------------------------
+
+def _shown(value):
+    """A number as a cell shows it: ``"n/a"`` where the model has nan (the quantity does not exist)."""
+    return NOT_AVAILABLE if isinstance(value, float) and math.isnan(value) else value
+
+
+def _conv_value(conv: str) -> float:
+    """The factor of a '/x' or '*x' conversion suffix, as a divisor."""
+    op, num = conv[0], float(conv[1:])
+    return num if op == "/" else 1.0 / num
+
+
+def write_requirements(w):
+    b, ws, r = w.b, w.ws_req, w.r
+    ws.set_column("A:A", 34)
+    ws.set_column("B:B", 14)
+    ws.set_column("C:C", 8)
+    ws.set_column("D:D", 72)
+    ws.set_column("E:E", 14)
+    ws.set_column("F:F", 8)
+    ws.set_column("G:G", 13)
+    ws.set_column("H:H", 8)
+    ws.set_column("I:I", 14)
+    ws.set_column("J:J", 14)
+    ws.set_column("K:K", 9)
+    ws.set_column("L:L", 30)
+    headers = ["Vehicle requirement", "Target", "Unit", "Component requirement (defined name)", "Required",
+               "Unit", "US units", "Unit", "Candidate (unit of Required)", "Margin (unit of Required)", "Status",
+               "Candidate is"]
+    row = 3
+    for col, h in enumerate(headers):
+        ws.write_string(row, col, h, b.f_header)
+    ws.freeze_panes(row + 1, 0)
+    row += 1
+    kw_hp = f"/{constant(W_PER_HP / 1000, 15)}"
+    cruise_target = w.typed_target("requirements_cruise_speed")     # in the unit typed (issue 9)
+    range_target = w.typed_target("requirements_range") if w.inputs.has_range else None
+    rows = [
+        ("Maximum cruise speed", cruise_target, "cruise_motor_power", "Rated motor power (eq. 4)",
+         REQUIREMENT_FORMULAS["cruise_motor_power"], "kW", (kw_hp, "hp"), None, None, None, "no motor rating given"),
+        ("Maximum cruise speed", cruise_target, "cruise_battery_power", "Rated battery power (P_m / eta)",
+         REQUIREMENT_FORMULAS["cruise_battery_power"], "kW", (kw_hp, "hp"),
+         ("=battery_max_power/1000", "cand_battery_power"),
+         ("margin_battery_power", "=req_cand_battery_power-cruise_battery_power"),
+         ("status_battery_power", '=IF(req_margin_battery_power>=0,"PASS","FAIL")'),
+         "battery.max_power"),
+        ("Maximum cruise speed", cruise_target, "cruise_battery_current",
+         "Battery current at the pack voltage (P_b / U)", REQUIREMENT_FORMULAS["cruise_battery_current"], "A", None,
+         ("=battery_max_power/battery_voltage", "cand_battery_current"),
+         ("margin_battery_current", "=req_cand_battery_current-cruise_battery_current"),
+         ("status_battery_current", '=IF(req_margin_battery_current>=0,"PASS","FAIL")'),
+         "battery.max_power / battery.voltage"),
+        ("Driving range", range_target, "range_trip_energy", "Trip energy at the wheels (eqs. 6-7)",
+         REQUIREMENT_FORMULAS["range_trip_energy"], "kWh", None,
+         ("=available_energy/3600000", "cand_energy"),
+         ("margin_energy", "=req_cand_energy-range_trip_energy"),
+         ("status_energy", '=IF(req_margin_energy>=0,"PASS","FAIL")'),
+         "energy delivered, eq. 8"),
+        ("Driving range", range_target, "range_max_distance", "Maximum distance with the battery (eq. 11)",
+         REQUIREMENT_FORMULAS["range_max_distance"], "km", (f"/{constant(M_PER_MI / 1000, 15)}", "mi"),
+         ("=requirements_range/1000", "target_range_km"),
+         ("margin_max_distance", '=IF(ISNUMBER(range_max_distance),range_max_distance-req_target_range_km,"n/a")'),
+         ("status_max_distance", '=IF(ISNUMBER(req_margin_max_distance),IF(req_margin_max_distance>=0,"PASS","FAIL"),'
+          'IF(N(range_road_load)<=0,"PASS","FAIL"))'),
+         "the required range"),
+        ("Driving range", range_target, "range_distance_bound", "Range bound, infinite battery (eq. 14)",
+         REQUIREMENT_FORMULAS["range_distance_bound"], "km",
+         (f"/{constant(M_PER_MI / 1000, 15)}", "mi"),
+         ("=requirements_range/1000", None),
+         ("margin_distance_bound", '=IF(ISNUMBER(range_distance_bound),range_distance_bound'
+                                   '-requirements_range/1000,"n/a")'),
+         ("status_distance_bound", '=IF(range_feasible,"PASS","FAIL")'),
+         "the required range"),
+        ("Driving range", range_target, "range_required_battery_mass",
+         "Minimum battery mass at the specific energy (eq. 15)", REQUIREMENT_FORMULAS["range_required_battery_mass"], "kg",
+         (f"/{constant(KG_PER_LB, 15)}", "lb"),
+         ("=battery_mass", "cand_battery_mass"),
+         ("margin_battery_mass", '=IF(range_feasible,battery_mass-range_required_battery_mass,"n/a")'),
+         ("status_battery_mass", '=IF(ISNUMBER(max_distance),IF(max_distance>=requirements_range,"PASS","FAIL"),'
+          'IF(N(range_road_load)<=0,"PASS","FAIL"))'),
+         "battery.mass"),
+        ("Driving range", range_target, "range_required_specific_energy",
+         "Minimum specific energy at the battery mass (eq. 16)",
+         REQUIREMENT_FORMULAS["range_required_specific_energy"],
+         "MJ/kg", (f"*{constant(1e6 / 3600, 15)}", "Wh/kg"),
+         ("=battery_specific_energy/1000000", "cand_specific_energy"),
+         ("margin_specific_energy", '=IF(ISNUMBER(range_required_specific_energy),req_cand_specific_energy'
+                                    '-range_required_specific_energy,"n/a")'),
+         ("status_specific_energy", '=IF(ISNUMBER(req_margin_specific_energy),IF(req_margin_specific_energy>=0,"PASS",'
+          '"FAIL"),IF(N(range_road_load)<=0,"PASS","FAIL"))'),
+         "battery.specific_energy"),
+    ]
+    if not w.inputs.has_range:          # a dynamics-only study: the range rows say why below
+        rows = [x for x in rows if x[2] not in steady.RANGE_RESULTS]
+    if w.dynamic is not None:
+        rows += _dynamic_requirement_rows(w, kw_hp)
+    r = {**r, **w.shown}
+    w.req_rows = {}
+    for (req, target, name, label, formula, unit, us, cand, margin, status, cand_note) in rows:
+        ws.write_string(row, 0, req, b.f_text)
+        w.write_target(ws, row, 1, target)
+        ws.write_string(row, 3, f"{label}  [{name}]", b.f_text)
+        value = r[name]
+        fmt = b.f_output if isinstance(value, float) else b.f_formula_gen
+        b.formula(ws, row, 4, formula, value, fmt)
+        b.define(name, SHEET_REQ, row, 4, unit=unit)
+        ws.write_string(row, 5, unit, b.f_text)
+        if us is not None:
+            conv, us_unit = us
+            if isinstance(value, float):
+                us_val = value / _conv_value(conv)
+            else:
+                us_val = "n/a"
+            if name in ("range_distance_bound", "range_required_battery_mass", "range_max_distance",
+                        "range_required_specific_energy"):   # may hold words
+                us_formula = f'=IF(ISNUMBER({name}),{name}{conv},"n/a")'
+            else:
+                us_formula = f"={name}{conv}"
+            b.formula(ws, row, 6, us_formula, us_val,
+                      b.f_output if isinstance(us_val, float) else b.f_formula_gen)
+            ws.write_string(row, 7, us_unit, b.f_text)
+        if cand is not None:
+            cformula, cname = cand
+            cvalue = r[cname] if cname else w.si["requirements_range"] / 1000
+            b.formula(ws, row, 8, cformula, cvalue, b.f_formula)
+            if cname:
+                b.define(f"req_{cname}", SHEET_REQ, row, 8, unit=unit)
+        if margin is not None:
+            mname, mformula = margin
+            b.formula(ws, row, 9, mformula, r[mname], b.f_formula if isinstance(r[mname], float)
+                      else b.f_formula_gen)
+            b.define(f"req_{mname}", SHEET_REQ, row, 9, unit=unit)
+        if status is not None:
+            sname, sformula = status
+            b.formula(ws, row, 10, sformula, r[sname], b.f_check)
+            b.define(f"req_{sname}", SHEET_REQ, row, 10, unit="PASS/FAIL")
+            b.colour_status(ws, row, 10)
+        ws.write_string(row, 11, cand_note, b.f_name)
+        w.req_rows[name] = row
+        row += 1
+    row += 1
+    if not w.inputs.has_range:
+        ws.write_string(row, 0, f"Driving range: {equations.NO_RANGE_WORDS}", b.f_name)
+        row += 1
+    ws.write_string(row, 0, "The maximum cruise speed sets the rated (continuous) motor and battery power; "
+                    "the 0-60 mph time sets the peak power (Dynamic sheet).", b.f_name)
+    row += 1
+    if w.derived is not None:
+        row = write_derived(w, row)
+    if w.acceleration is not None:
+        row = write_acceleration(w, row)
+    w.req_end_row = row + 1
+
+
+def _dynamic_requirement_rows(w, kw_hp):
+    """0-60 mph rows of the Requirements sheet: over the Python-computed results."""
+    dyn, si = w.dynamic, w.si
+    target = w.typed_target("requirements_zero_to_sixty")
+    values = dyn.requirement_values(si)
+    values["margin_time"] = _shown(values["margin_time"])
+    values["status_time"] = status_text(values["status_time"])
+    w.shown.update(values)
+    req = "0-60 mph time"
+    return [
+        (req, target, "req_zero_to_sixty_time", "Simulated 0-60 mph time (eqs. 17-23, Python)",
+         "=zero_to_sixty_time", "s", None, ("=requirements_zero_to_sixty", "cand_time"),
+         ("margin_time", "=zero_to_sixty_margin"), ("status_time", "=zero_to_sixty_status"),
+         "requirements.zero_to_sixty"),
+        (req, target, "req_peak_motor_power", "Peak motor power in the run", "=peak_motor_power", "kW",
+         (kw_hp, "hp"), None, None, None, "the motor curve gives it"),
+        (req, target, "req_peak_motor_torque", "Peak motor torque in the run", "=peak_motor_torque", "N*m",
+         None, None, None, None, "the motor curve gives it"),
+        (req, target, "req_peak_battery_power", "Peak battery power in the run", "=peak_battery_power", "kW",
+         (kw_hp, "hp"), ("=battery_max_power/1000", "cand_peak_battery_power"), None, None,
+         "battery.max_power: the run never exceeds it (it caps the motor torque)"),
+        (req, target, "req_peak_battery_current", "Peak battery current at the pack voltage",
+         "=peak_battery_current", "A", None,
+         ("=battery_max_power/battery_voltage", "cand_peak_battery_current"), None, None,
+         "battery.max_power / battery.voltage"),
+    ]
