@@ -342,10 +342,10 @@ def test_grade_limit_by_hand_battery_limited(f150):
 def test_gradeability_requirement_pass_and_fail(f150):
     si, motor = f150
     ok = derive.gradeability(si, motor)                  # 6 % required, ~20 % held
-    assert ok.status == "PASS" and ok.margin > 0
+    assert ok.passes is True and ok.margin > 0
     assert_allclose(ok.required_slope, 6.0, rtol=1e-12)
     steep = derive.gradeability(dict(si, requirements_grade=math.atan(0.25)), motor)
-    assert steep.status == "FAIL" and steep.margin < 0
+    assert steep.passes is False and steep.margin < 0
 
 
 def test_start_grade_motor_limited_closed_form(f150):
@@ -431,6 +431,6 @@ def test_derive_requirements_names_and_consistency(f150):
     assert set(out) == set(derive.UNITS)
     assert abs(t60(dict(si, battery_max_power=out["zero_to_sixty_required_battery_power"]), motor) - 10) < TIME_TOL
     assert out["max_grade_at_speed"] == d.gradeability.at_speed.slope
-    assert out["status_grade"] == "PASS"
+    assert out["grade_passes"] is True
     # a bounded number of simulations keeps it fast (a few ms each)
     assert d.simulations < 60

@@ -930,9 +930,9 @@ class Gradeability:
         100 tan(required_grade) [%].
     margin : float
         at_speed.slope - required_slope [percentage points].
-    status : str
-        ``"PASS"`` when the vehicle holds the required grade at the speed,
-        else ``"FAIL"``.
+    passes : bool
+        True when the vehicle holds the required grade at the speed (the
+        Requirements sheet shows PASS/FAIL from its own formula).
     """
 
     at_speed: GradeLimit
@@ -940,7 +940,7 @@ class Gradeability:
     required_grade: float
     required_slope: float
     margin: float
-    status: str
+    passes: bool
 
 
 def gradeability(si, motor):
@@ -962,7 +962,7 @@ def gradeability(si, motor):
     req_slope = float(slope_percent(required))
     ok = bool(at_speed.grade >= required)               # False for nan
     return Gradeability(at_speed, max_start_grade(si, motor), required, req_slope,
-                        at_speed.slope - req_slope, "PASS" if ok else "FAIL")
+                        at_speed.slope - req_slope, ok)
 
 
 # ---------------------------------------------------------------------------
@@ -1075,7 +1075,7 @@ UNITS = {
     "grade_speed": "m/s",
     "required_grade": "%",
     "margin_grade": "%",
-    "status_grade": "",
+    "grade_passes": "TRUE/FALSE",
     "max_start_grade": "%",
     "max_start_grade_limited_by": "",
     "rated_motor_power": "W",
@@ -1129,7 +1129,7 @@ class DerivedRequirements:
             "grade_speed": gr.at_speed.speed,
             "required_grade": gr.required_slope,
             "margin_grade": gr.margin,
-            "status_grade": gr.status,
+            "grade_passes": gr.passes,
             "max_start_grade": gr.start.slope,
             "max_start_grade_limited_by": gr.start.limited_by,
             "rated_motor_power": c.rated_motor_power,

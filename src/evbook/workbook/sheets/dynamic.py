@@ -14,7 +14,7 @@ import math
 
 from xlsxwriter.utility import xl_rowcol_to_cell
 
-from ...io.units import KG_PER_LB, M_PER_FT, MPS_PER_MPH, NM_PER_LBF_FT, RPM_PER_RAD_S, W_PER_HP
+from ...io.units import M_PER_FT, MPS_PER_MPH, NM_PER_LBF_FT, RPM_PER_RAD_S, W_PER_HP
 from ...model.dynamic import TRACE_DT, DynamicResults, watched_inputs
 from ..layout import MOTOR_TABLE, SHEET_DYN, SHEET_INPUTS, SHEET_TRACE, SIMULATED_WITH
 from ..formula_meaning import constant
