@@ -471,15 +471,7 @@ def _round_decimal(x: float, digits: int) -> float:
 
 def _round(args):
     x, n = _exactly(args, 2)
-
-    def g(a, b):
-        x, d = _num(a), _num(b)
-        if isinstance(x, EngineError):
-            return x
-        if isinstance(d, EngineError):
-            return d
-        return _round_decimal(x, int(d))
-    return _lift(g, x, n)
+    return _lift(_arith(lambda v, d: _round_decimal(v, int(d))), x, n)
 
 
 def _int(x):
@@ -488,17 +480,7 @@ def _int(x):
 
 def _mod(args):
     a, b = _exactly(args, 2)
-
-    def g(a, b):
-        x, y = _num(a), _num(b)
-        if isinstance(x, EngineError):
-            return x
-        if isinstance(y, EngineError):
-            return y
-        if y == 0:
-            return DIV0
-        return x - y * math.floor(x / y)
-    return _lift(g, a, b)
+    return _lift(_arith(lambda x, y: x - y * math.floor(x / y)), a, b)     # y = 0: #DIV/0! (ZeroDivisionError)
 
 
 _TEXT_FORMAT = re.compile(r"^(#,##)?0(?:\.(0+))?(%?)$")
