@@ -51,7 +51,6 @@ class Book:
     wb: xlsxwriter.Workbook
     names: dict = field(default_factory=dict)       # defined name -> "'Sheet'!$D$5"
     units: dict = field(default_factory=dict)       # defined name -> unit of its value
-    formula_count: int = 0
 
     def __post_init__(self):
         wb = self.wb
@@ -155,6 +154,11 @@ class Book:
         self.names[name] = ref
         self.units[name] = unit
 
+    def formulas_written(self) -> int:
+        """Formula cells in the laid-out workbook, however they were written (what ``evbook check`` counts)."""
+        return sum(type(cell).__name__ in ("Formula", "ArrayFormula")
+                   for ws in self.wb.worksheets() for row in ws.table.values() for cell in row.values())
+
     def formula(self, ws, row, col, formula: str, value, fmt=None, guard: str | None = NA_TEXT):
         """Write a formula with its Python-computed cached value.
 
@@ -171,7 +175,6 @@ class Book:
         if problem:
             raise WorkbookError(f"{ws.name}!{xl_rowcol_to_cell(row, col)}: {problem}")
         ws.write_formula(row, col, formula, fmt, value)
-        self.formula_count += 1
 
     def colour_status(self, ws, r0, c0, r1=None, c1=None, good=('"PASS"',), bad=('"FAIL"', '"STALE"')):
         """Green for the ``good`` values, red for the ``bad`` ones (conditional formats)."""

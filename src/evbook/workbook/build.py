@@ -181,5 +181,5 @@ def build_workbook(input_file=None, output=None, *, from_book=None, force=False,
                 warnings.append(f"requirements.range_cycle: the range on {models.cycles.range_cycle} "
                                 f"({got / 1000:.1f} km) misses requirements.range "
                                 f"({inp.si['requirements_range'] / 1000:.1f} km)")
-    return BuildReport(out, results, book.formula_count, warnings, dynamic, models.acceleration,
+    return BuildReport(out, results, book.formulas_written(), warnings, dynamic, models.acceleration,
                        estimate=models.estimate, cycles=models.cycles)

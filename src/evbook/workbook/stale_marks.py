@@ -84,4 +84,3 @@ def mark(book, python_ranges: dict) -> None:
                          "Python results: current")
         ws.conditional_format(1, col, 1, col, {"type": "formula", "criteria": "=dynamic_results_stale",
                                                "format": f_note})
-        book.formula_count += 1
