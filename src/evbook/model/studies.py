@@ -39,29 +39,28 @@ def steady_point(si: dict, output: str, missing: dict, key) -> float:
     return value
 
 
+def _dynamic_output(output, time, peak_battery_power, traction_limited_share):
+    """One dynamic study output from a run's results [s, W, -] in the output's unit (s, kW, %)."""
+    if output == "zero_to_sixty_time":
+        return time
+    if output == "peak_battery_power":
+        return peak_battery_power / 1000
+    if output == "traction_limited_share":
+        return traction_limited_share * 100
+    raise KeyError(output)
+
+
 def _powertrain_values(si, powertrain, output, overrides):
     """The dynamic outputs from evbook.physics.powertrain (datasheet motors, a motor per axle)."""
     res = pt.acceleration_runs(si, powertrain, 0.0, dynamics.SIXTY_MPH, **overrides)
-    if output == "zero_to_sixty_time":
-        return res.time
-    if output == "peak_battery_power":
-        return res.peak_battery_power / 1000
-    if output == "traction_limited_share":
-        return res.traction_limited_share * 100
-    raise KeyError(output)
+    return _dynamic_output(output, res.time, res.peak_battery_power, res.traction_limited_share)
 
 
 def _dynamic_values(si, motor, output, overrides):
     if isinstance(motor, pt.Powertrain):
         return _powertrain_values(si, motor, output, overrides)
     res = grid.zero_to_sixty_grid(si, motor, **overrides)
-    if output == "zero_to_sixty_time":
-        return res.time_to_60
-    if output == "peak_battery_power":
-        return res.peak_battery_power / 1000
-    if output == "traction_limited_share":
-        return res.traction_limited_share * 100
-    raise KeyError(output)
+    return _dynamic_output(output, res.time_to_60, res.peak_battery_power, res.traction_limited_share)
 
 
 def sweep_values(inputs, sweep: Sweep, missing: dict | None = None) -> np.ndarray:
@@ -135,13 +134,8 @@ def _dynamic_one(si, motor, output, overrides):
         run = dynamics.simulate_zero_to_sixty({**si, **overrides}, motor)
     except ValueError:
         return math.nan
-    if output == "zero_to_sixty_time":
-        return run.time_to_60 if run.reached else math.nan
-    if output == "peak_battery_power":
-        return run.peak_battery_power / 1000
-    if output == "traction_limited_share":
-        return run.traction_limited_share * 100
-    raise KeyError(output)
+    return _dynamic_output(output, run.time_to_60 if run.reached else math.nan, run.peak_battery_power,
+                           run.traction_limited_share)
 
 
 def swing(row) -> float:
