@@ -647,8 +647,7 @@ class _Parser:
             inner = self.unary()                 # binds tighter than ^ (Excel: -2^2 = 4)
             if t.value == "-":
                 return lambda ev, sh, inner=inner: _lift(_neg, inner(ev, sh))
-            return lambda ev, sh, inner=inner: _lift(lambda v: _num(v) if not isinstance(v, str) or is_error(v)
-                                                     else v, inner(ev, sh))
+            return inner                         # a leading + leaves its operand as it is (=+"5" is text)
         return self.primary()
 
     def primary(self) -> Node:
