@@ -212,6 +212,58 @@ def test_the_literal_finder_finds_literals():
     assert [v for _, v in _literal_layout(src)] == ["Key!B4", "C{...}", "Dynamic", "Inputs"]
 
 
+#: The writers of the Requirements sheet: every column and header row they use comes from layout.REQUIREMENTS.
+REQUIREMENTS_WRITERS = ("workbook/sheets/requirements.py", "workbook/sheets/derived.py",
+                        "workbook/sheets/acceleration.py")
+#: {call name: position of its column argument}: ws.write_*(row, col, ..), b.formula(ws, row, col, ..),
+#: b.define(name, sheet, row, col), b.colour_status(ws, row, col), w.write_target(ws, row, col, ..),
+#: _value(b, ws, row, col, ..).
+_COLUMN_ARG = {"write_string": 1, "write_number": 1, "write_formula": 1, "write": 1, "write_blank": 1,
+               "formula": 2, "define": 3, "colour_status": 2, "write_target": 2, "_value": 3}
+
+
+def _literal_columns(source: str) -> list:
+    """Literal column numbers and header rows in a sheet writer's source: ``(line, what)`` pairs."""
+    found = []
+    for node in ast.walk(ast.parse(source)):
+        if isinstance(node, ast.Call):
+            f = node.func
+            name = f.attr if isinstance(f, ast.Attribute) else f.id if isinstance(f, ast.Name) else None
+            pos = _COLUMN_ARG.get(name)
+            if pos is not None and len(node.args) > pos and isinstance(node.args[pos], ast.Constant):
+                found.append((node.lineno, f"{name} column {node.args[pos].value!r}"))
+            if name == "set_column" and node.args and isinstance(node.args[0], ast.Constant):
+                found.append((node.lineno, f"set_column {node.args[0].value!r}"))
+        if isinstance(node, ast.Assign) and isinstance(node.value, ast.Constant) \
+                and isinstance(node.value.value, int) and any(isinstance(t, ast.Name) and t.id == "row"
+                                                              for t in node.targets):
+            found.append((node.lineno, f"row = {node.value.value}"))
+        if isinstance(node, ast.JoinedStr):         # a cell address inside a formula: f"=B{row + 1}-x"
+            for part, after in zip(node.values, node.values[1:]):
+                if isinstance(part, ast.Constant) and isinstance(after, ast.FormattedValue) \
+                        and re.search(r"(^|[^A-Za-z0-9_])\$?[A-Z]{1,3}\$?$", part.value):
+                    found.append((node.lineno, f"address {part.value}{{...}}"))
+    return sorted(found)
+
+
+def test_the_requirements_writers_place_cells_through_the_layout():
+    for rel in REQUIREMENTS_WRITERS:
+        source = (PACKAGE / rel).read_text(encoding="utf-8")
+        found = _literal_columns(source) + _literal_layout(source)
+        assert found == [], f"{rel}: literal columns or cell addresses {found}; use evbook.workbook.layout.REQUIREMENTS"
+
+
+def test_the_literal_column_finder_finds_literal_columns():
+    src = ('ws.set_column("A:A", 34)\nrow = 3\nws.write_string(row, 0, "x")\nb.formula(ws, row, 4, "=1", 1.0, f)\n'
+           'b.define("n", SHEET_REQ, row, 10)\nb.colour_status(ws, row, 10)\nw.write_target(ws, row, 1, t)\n'
+           '_value(b, ws, row, 4, v, "t")\nws.write_string(row, c.required, "fine")\n'
+           'b.formula(ws, row, c.margin, f"=B{row + 1}", 1.0, f)\n')
+    assert [w for _, w in _literal_columns(src)] == [
+        "set_column 'A:A'", "row = 3", "write_string column 0", "formula column 4", "define column 10",
+        "colour_status column 10", "write_target column 1", "_value column 4", "address =B{...}"]
+    assert _literal_columns('x = f"=IF(ISNUMBER({n}),{n}/{k!r},\\"n/a\\")"\ny = f"{label}  [{name}]"\n') == []
+
+
 def test_the_staleness_flag_watches_every_input_the_integrator_takes():
     from evbook.io.inputs import FIELDS, GRID_INPUTS
     from evbook.model.dynamic import DYNAMIC_INPUTS

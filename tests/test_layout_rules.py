@@ -17,6 +17,8 @@ import openpyxl
 import pytest
 
 from _ooxml import NS, _rels, chart_anchors  # noqa: E402
+from evbook.workbook.layout import REQUIREMENTS as REQ
+from evbook.workbook.layout import SHEET_REQ, SUPPLIER, letter
 
 
 @pytest.fixture(scope="module")
@@ -124,17 +126,57 @@ def test_repeated_header_rows_on_long_sheets(f150):
         assert wb[title].print_title_rows, title
 
 
+def _req_rows(ws):
+    """Rows (1-based) of the Requirements sheet's first table, read through the layout."""
+    return range(REQ.first_row + 1, REQ.first_row + 16)
+
+
+def _req(ws, r, col):
+    """The cell of 1-based row ``r`` in the zero-based layout column ``col``."""
+    return ws.cell(r, col + 1)
+
+
 def test_typed_units_on_the_requirements_sheet(f150):
     wb = openpyxl.load_workbook(f150)
-    ws = wb["Requirements"]
-    rows = {ws.cell(r, 1).value: (ws.cell(r, 2).value, ws.cell(r, 3).value) for r in range(5, 20)}
+    ws = wb[SHEET_REQ]
+    rows = {_req(ws, r, REQ.requirement).value: (_req(ws, r, REQ.target).value, _req(ws, r, REQ.target_unit).value)
+            for r in _req_rows(ws)}
     assert rows["Maximum cruise speed"][1] == "mph"
     assert rows["Driving range"][1] == "mi"
     assert re.fullmatch(r"#,##0", _req_target_format(ws, "Maximum cruise speed"))
 
 
 def _req_target_format(ws, label):
-    for r in range(5, 20):
-        if ws.cell(r, 1).value == label:
-            return ws.cell(r, 2).number_format
+    for r in _req_rows(ws):
+        if _req(ws, r, REQ.requirement).value == label:
+            return _req(ws, r, REQ.target).number_format
     raise AssertionError(label)
+
+
+def test_the_requirements_layout_is_where_the_cells_are(f150):
+    """layout.REQUIREMENTS, which readers trust, matches the sheet: headers, output names, print titles."""
+    from evbook.verify.engines import defined_names
+
+    wb = openpyxl.load_workbook(f150)
+    ws = wb[SHEET_REQ]
+    header = REQ.header_row + 1
+    assert ws.print_title_rows == f"${header}:${header}"
+    assert ws.freeze_panes == f"A{header + 1}"
+    for col, words in ((REQ.requirement, "Vehicle requirement"), (REQ.target, "Target"),
+                       (REQ.component, "Component requirement (defined name)"), (REQ.required, "Required"),
+                       (REQ.us, "US units"), (REQ.candidate, "Candidate (unit of Required)"),
+                       (REQ.margin, "Margin (unit of Required)"), (REQ.status, "Status"),
+                       (REQ.candidate_is, "Candidate is")):
+        assert ws.cell(header, col + 1).value == words, (col, words)
+    dn = defined_names(f150)
+    for name, col in (("cruise_motor_power", REQ.required), ("req_cand_battery_power", REQ.candidate),
+                      ("req_margin_battery_power", REQ.margin), ("req_status_battery_power", REQ.status),
+                      ("zero_to_sixty_required_battery_power", REQ.required),
+                      ("req_status_zero_to_sixty_required_battery_power", REQ.status),
+                      ("rated_motor_torque", SUPPLIER.rated)):
+        sheet, ref = dn[name]
+        assert sheet == SHEET_REQ and re.fullmatch(rf"\$?{letter(col)}\$?\d+", ref), (name, ref)
+        row = int(re.sub(r"\D", "", ref))
+        if name == "cruise_motor_power":
+            assert _req(ws, row, REQ.unit).value == "kW" and _req(ws, row, REQ.us_unit).value == "hp"
+            assert "[cruise_motor_power]" in _req(ws, row, REQ.component).value

@@ -69,6 +69,55 @@ class MotorTable:
 
 
 @dataclass(frozen=True)
+class RequirementsSheet:
+    """Columns of the Requirements sheet: one row per component requirement, its cell under its output name.
+
+    The derived block and the acceleration targets below the first table use
+    the same columns (their own header row, :attr:`block_headers`).
+    """
+
+    header_row: int = 3
+    requirement: int = 0    # the vehicle requirement
+    target: int = 1         # its target, in the unit typed (the unit beside it)
+    target_unit: int = 2
+    component: int = 3      # the component requirement: label  [defined name]
+    required: int = 4       # the required value: the output name's cell
+    unit: int = 5
+    us: int = 6             # the required value in US units (the unit beside it)
+    us_unit: int = 7
+    candidate: int = 8      # the candidate's value, in the unit of Required (req_cand_*)
+    margin: int = 9         # candidate - required, or the other way round (req_margin_*)
+    status: int = 10        # PASS/FAIL (req_status_*)
+    candidate_is: int = 11  # which input the candidate is (in the blocks below: how it is limited)
+    headers: tuple = ("Vehicle requirement", "Target", "Unit", "Component requirement (defined name)", "Required",
+                      "Unit", "US units", "Unit", "Candidate (unit of Required)", "Margin (unit of Required)",
+                      "Status", "Candidate is")
+    block_headers: tuple = ("Vehicle requirement", "Target", "Unit", "Component requirement (defined name)",
+                            "Required", "Unit", "US units", "Unit", "Candidate", "Margin", "Status",
+                            "How it is limited")
+    widths: tuple = (34, 14, 8, 72, 14, 8, 13, 8, 14, 14, 9, 30)     # column widths [characters]
+
+    @property
+    def first_row(self) -> int:
+        return self.header_row + 1
+
+
+@dataclass(frozen=True)
+class SupplierTable:
+    """The supplier's table at the foot of the Requirements sheet's derived block: rated vs peak."""
+
+    headers: tuple = ("Component", "", "", "Quantity", "Rated", "Unit", "Peak", "Unit")
+    # in the sheet's columns (their widths): Component under Vehicle requirement, Quantity under Component
+    # requirement, Rated under Required, Peak under US units
+    component: int = RequirementsSheet.requirement      # Motor / Battery
+    quantity: int = RequirementsSheet.component
+    rated: int = RequirementsSheet.required             # continuous, at the maximum cruise speed (live formula)
+    rated_unit: int = RequirementsSheet.unit
+    peak: int = RequirementsSheet.us                    # in the 0-60 mph run (Python)
+    peak_unit: int = RequirementsSheet.us_unit
+
+
+@dataclass(frozen=True)
 class ChecksSheet:
     """The Checks sheet: the master check, then one check per row."""
 
@@ -135,6 +184,8 @@ class CyclesSheet:
 
 INPUTS = InputsSheet()
 MOTOR_TABLE = MotorTable()
+REQUIREMENTS = RequirementsSheet()
+SUPPLIER = SupplierTable()
 CHECKS = ChecksSheet()
 NAMES = NamesSheet()
 KEY = KeySheet()

@@ -28,8 +28,8 @@ from . import numformat
 from .book import Book
 from .build_record import write_record
 from .cell_values import shown_results
-from .layout import (SHEET_CALC, SHEET_CHECKS, SHEET_CYCLES, SHEET_DYN, SHEET_INPUTS, SHEET_KEY, SHEET_NAMES,
-                     SHEET_REQ, SHEET_SENS, SHEET_STUDIES, SHEET_SUMMARY, SHEET_SWEEPS, SHEET_TRACE)
+from .layout import (REQUIREMENTS, SHEET_CALC, SHEET_CHECKS, SHEET_CYCLES, SHEET_DYN, SHEET_INPUTS, SHEET_KEY,
+                     SHEET_NAMES, SHEET_REQ, SHEET_SENS, SHEET_STUDIES, SHEET_SUMMARY, SHEET_SWEEPS, SHEET_TRACE)
 from .sheets.checks import write_checks
 from .sheets.cycles import write_cycles
 from .sheets.dynamic import write_dynamic
@@ -150,7 +150,7 @@ class Writer:
             SHEET_KEY: {"fit": {"max_width": 100}},
             SHEET_INPUTS: {"header_rows": (5, 5)},
             SHEET_CALC: {"header_rows": (3, 3)},
-            SHEET_REQ: {"header_rows": (3, 3)},
+            SHEET_REQ: {"header_rows": (REQUIREMENTS.header_row, REQUIREMENTS.header_row)},
             SHEET_CHECKS: {"header_rows": (3, 3), "fit": {"max_width": 110}},
             SHEET_NAMES: {"header_rows": (5, 5), "landscape": False},
             SHEET_TRACE: {"header_rows": (5, 5)},

@@ -16,7 +16,7 @@ import json
 import math
 
 from ...io.units import W_PER_HP
-from ..layout import SHEET_REQ
+from ..layout import REQUIREMENTS, SHEET_REQ, cell
 
 
 def _num(v):
@@ -32,15 +32,13 @@ def _value(b, ws, row, col, v, text):
 
 def write_acceleration(w, row: int) -> int:
     """Write the acceleration block from ``row`` on the Requirements sheet; return the next free row."""
-    b, ws, acc, si, inp = w.b, w.ws_req, w.acceleration, w.si, w.inputs
+    b, ws, acc, si, inp, c = w.b, w.ws_req, w.acceleration, w.si, w.inputs, REQUIREMENTS
     row += 1
     motors = ", ".join(f"{axle}: {kind} motor" for axle, kind in sorted(acc.kinds.items()))
-    ws.write_string(row, 0, f"Acceleration targets (Python, eqs. 17-23 with the issue-12 powertrain: {motors}; "
-                            f"driven axle {acc.axle}; rebuild after editing inputs)", b.f_subtitle)
+    ws.write_string(row, c.requirement, f"Acceleration targets (Python, eqs. 17-23 with the issue-12 powertrain: "
+                    f"{motors}; driven axle {acc.axle}; rebuild after editing inputs)", b.f_subtitle)
     row += 1
-    heads = ["Vehicle requirement", "Target", "Unit", "Component requirement (defined name)", "Required", "Unit",
-             "US units", "Unit", "Candidate", "Margin", "Status", "How it is limited"]
-    for col, h in enumerate(heads):
+    for col, h in enumerate(c.block_headers):
         ws.write_string(row, col, h, b.f_header)
     row += 1
     kw_hp = W_PER_HP / 1000
@@ -48,27 +46,27 @@ def write_acceleration(w, row: int) -> int:
         t = res.target
         req = f"Acceleration {t.label}"
         # simulated time
-        ws.write_string(row, 0, req, b.f_text)
-        ws.write_number(row, 1, t.within, b.f_python)
-        ws.write_string(row, 2, "s", b.f_text)
-        ws.write_string(row, 3, f"Simulated time, full throttle  [{t.name}]", b.f_text)
-        _value(b, ws, row, 4, res.time, f"not reached: {res.reason}")
-        b.define(t.name, SHEET_REQ, row, 4, unit="s")
-        ws.write_string(row, 5, "s", b.f_text)
+        ws.write_string(row, c.requirement, req, b.f_text)
+        ws.write_number(row, c.target, t.within, b.f_python)
+        ws.write_string(row, c.target_unit, "s", b.f_text)
+        ws.write_string(row, c.component, f"Simulated time, full throttle  [{t.name}]", b.f_text)
+        _value(b, ws, row, c.required, res.time, f"not reached: {res.reason}")
+        b.define(t.name, SHEET_REQ, row, c.required, unit="s")
+        ws.write_string(row, c.unit, "s", b.f_text)
         margin = t.within - res.time if _num(res.time) else "n/a"
-        b.formula(ws, row, 9, f'=IF(ISNUMBER({t.name}),B{row + 1}-{t.name},"n/a")', margin,
+        b.formula(ws, row, c.margin, f'=IF(ISNUMBER({t.name}),{cell(row, c.target)}-{t.name},"n/a")', margin,
                   b.f_formula if _num(margin) else b.f_formula_gen)
-        b.formula(ws, row, 10, f'=IF(AND(ISNUMBER({t.name}),N(J{row + 1})>=0),"PASS","FAIL")',
+        b.formula(ws, row, c.status, f'=IF(AND(ISNUMBER({t.name}),N({cell(row, c.margin)})>=0),"PASS","FAIL")',
                   "PASS" if res.passed else "FAIL", b.f_check)
-        b.colour_status(ws, row, 10)
-        ws.write_string(row, 11, f"traction limited {res.traction_limited_share:.0%} of the time"
+        b.colour_status(ws, row, c.status)
+        ws.write_string(row, c.candidate_is, f"traction limited {res.traction_limited_share:.0%} of the time"
                         if _num(res.traction_limited_share) else res.reason, b.f_name)
         if t.name == "acceleration_0mph_60mph_time" and w.dynamic is None:
             # the paper's output name, for a vehicle without the Dynamic sheet
-            b.formula(ws, row, 6, f"={t.name}", res.time if _num(res.time) else "n/a",
+            b.formula(ws, row, c.us, f"={t.name}", res.time if _num(res.time) else "n/a",
                       b.f_output if _num(res.time) else b.f_formula_gen)
-            b.define("zero_to_sixty_time", SHEET_REQ, row, 6, unit="s")
-            ws.write_string(row, 7, "s [zero_to_sixty_time]", b.f_text)
+            b.define("zero_to_sixty_time", SHEET_REQ, row, c.us, unit="s")
+            ws.write_string(row, c.us_unit, "s [zero_to_sixty_time]", b.f_text)
         row += 1
         # derived battery power and torque scale
         stem = t.name[:-len("_time")]
@@ -78,71 +76,74 @@ def write_acceleration(w, row: int) -> int:
                  si["battery_max_power"] / 1000, res.power_text),
                 (f"{stem}_required_torque_scale", "Minimum factor on every motor's torque (and datasheet power)",
                  res.required_torque_scale, 1.0, "-", None, "=1", 1.0, res.scale_text)):
-            ws.write_string(row, 0, req, b.f_text)
-            ws.write_number(row, 1, t.within, b.f_python)
-            ws.write_string(row, 2, "s", b.f_text)
-            ws.write_string(row, 3, f"{label}  [{name}]", b.f_text)
-            _value(b, ws, row, 4, v * scale if _num(v) else v, text)
-            b.define(name, SHEET_REQ, row, 4, unit=unit)
-            ws.write_string(row, 5, unit, b.f_text)
+            ws.write_string(row, c.requirement, req, b.f_text)
+            ws.write_number(row, c.target, t.within, b.f_python)
+            ws.write_string(row, c.target_unit, "s", b.f_text)
+            ws.write_string(row, c.component, f"{label}  [{name}]", b.f_text)
+            _value(b, ws, row, c.required, v * scale if _num(v) else v, text)
+            b.define(name, SHEET_REQ, row, c.required, unit=unit)
+            ws.write_string(row, c.unit, unit, b.f_text)
             if us is not None:
                 us_v = v * scale / us if _num(v) else "n/a"
-                b.formula(ws, row, 6, f'=IF(ISNUMBER({name}),{name}/{us!r},"n/a")', us_v,
+                b.formula(ws, row, c.us, f'=IF(ISNUMBER({name}),{name}/{us!r},"n/a")', us_v,
                           b.f_output if _num(us_v) else b.f_formula_gen)
-                ws.write_string(row, 7, "hp", b.f_text)
-            b.formula(ws, row, 8, cand_f, cand_v, b.f_formula)
+                ws.write_string(row, c.us_unit, "hp", b.f_text)
+            b.formula(ws, row, c.candidate, cand_f, cand_v, b.f_formula)
             m = cand_v - v * scale if _num(v) else "n/a"
-            b.formula(ws, row, 9, f'=IF(ISNUMBER({name}),I{row + 1}-{name},"n/a")', m,
+            b.formula(ws, row, c.margin, f'=IF(ISNUMBER({name}),{cell(row, c.candidate)}-{name},"n/a")', m,
                       b.f_formula if _num(m) else b.f_formula_gen)
-            b.formula(ws, row, 10, f'=IF(AND(ISNUMBER({name}),N(J{row + 1})>=0),"PASS","FAIL")',
+            b.formula(ws, row, c.status, f'=IF(AND(ISNUMBER({name}),N({cell(row, c.margin)})>=0),"PASS","FAIL")',
                       "PASS" if _num(m) and m >= 0 else "FAIL", b.f_check)
-            b.colour_status(ws, row, 10)
-            ws.write_string(row, 11, text, b.f_name)
+            b.colour_status(ws, row, c.status)
+            ws.write_string(row, c.candidate_is, text, b.f_name)
             row += 1
     # top speed and gear window
-    ws.write_string(row, 0, "Maximum cruise speed", b.f_text)
-    b.formula(ws, row, 1, "=requirements_cruise_speed*3.6", si["requirements_cruise_speed"] * 3.6, b.f_formula)
-    ws.write_string(row, 2, "km/h", b.f_text)
-    ws.write_string(row, 3, "Top speed (limiter, motor speed limit or road load = tractive force)  "
+    ws.write_string(row, c.requirement, "Maximum cruise speed", b.f_text)
+    b.formula(ws, row, c.target, "=requirements_cruise_speed*3.6", si["requirements_cruise_speed"] * 3.6, b.f_formula)
+    ws.write_string(row, c.target_unit, "km/h", b.f_text)
+    ws.write_string(row, c.component, "Top speed (limiter, motor speed limit or road load = tractive force)  "
                             "[powertrain_top_speed]", b.f_text)
-    _value(b, ws, row, 4, acc.top_speed * 3.6, "n/a")
-    b.define("powertrain_top_speed", SHEET_REQ, row, 4, unit="km/h")
-    ws.write_string(row, 5, "km/h", b.f_text)
+    _value(b, ws, row, c.required, acc.top_speed * 3.6, "n/a")
+    b.define("powertrain_top_speed", SHEET_REQ, row, c.required, unit="km/h")
+    ws.write_string(row, c.unit, "km/h", b.f_text)
     top = acc.top_speed * 3.6
-    b.formula(ws, row, 9, f"=powertrain_top_speed-B{row + 1}", top - si["requirements_cruise_speed"] * 3.6,
-              b.f_formula)
+    b.formula(ws, row, c.margin, f"=powertrain_top_speed-{cell(row, c.target)}",
+              top - si["requirements_cruise_speed"] * 3.6, b.f_formula)
     ok = top >= si["requirements_cruise_speed"] * 3.6
-    b.formula(ws, row, 10, f'=IF(N(J{row + 1})>=0,"PASS","FAIL")', "PASS" if ok else "FAIL", b.f_check)
-    b.colour_status(ws, row, 10)
-    ws.write_string(row, 11, f"limited by {acc.top_speed_by}", b.f_name)
+    b.formula(ws, row, c.status, f'=IF(N({cell(row, c.margin)})>=0,"PASS","FAIL")', "PASS" if ok else "FAIL",
+              b.f_check)
+    b.colour_status(ws, row, c.status)
+    ws.write_string(row, c.candidate_is, f"limited by {acc.top_speed_by}", b.f_name)
     row += 1
     if _num(acc.gear_ratio_max):
-        ws.write_string(row, 0, "Maximum cruise speed", b.f_text)
-        b.formula(ws, row, 1, "=requirements_cruise_speed*3.6", si["requirements_cruise_speed"] * 3.6, b.f_formula)
-        ws.write_string(row, 2, "km/h", b.f_text)
-        ws.write_string(row, 3, "Largest gear ratio: the fastest motor at its maximum speed at the cruise speed  "
-                                "[powertrain_gear_ratio_max]", b.f_text)
-        ws.write_number(row, 4, acc.gear_ratio_max, b.f_python)
-        b.define("powertrain_gear_ratio_max", SHEET_REQ, row, 4, unit="-")
-        ws.write_string(row, 5, "-", b.f_text)
-        b.formula(ws, row, 8, "=drivetrain_gear_ratio", si["drivetrain_gear_ratio"], b.f_formula)
+        ws.write_string(row, c.requirement, "Maximum cruise speed", b.f_text)
+        b.formula(ws, row, c.target, "=requirements_cruise_speed*3.6", si["requirements_cruise_speed"] * 3.6,
+                  b.f_formula)
+        ws.write_string(row, c.target_unit, "km/h", b.f_text)
+        ws.write_string(row, c.component, "Largest gear ratio: the fastest motor at its maximum speed at the "
+                        "cruise speed  [powertrain_gear_ratio_max]", b.f_text)
+        ws.write_number(row, c.required, acc.gear_ratio_max, b.f_python)
+        b.define("powertrain_gear_ratio_max", SHEET_REQ, row, c.required, unit="-")
+        ws.write_string(row, c.unit, "-", b.f_text)
+        b.formula(ws, row, c.candidate, "=drivetrain_gear_ratio", si["drivetrain_gear_ratio"], b.f_formula)
         m = acc.gear_ratio_max - si["drivetrain_gear_ratio"]
-        b.formula(ws, row, 9, f"=powertrain_gear_ratio_max-I{row + 1}", m, b.f_formula)
-        b.formula(ws, row, 10, f'=IF(N(J{row + 1})>=0,"PASS","FAIL")', "PASS" if m >= 0 else "FAIL", b.f_check)
-        b.colour_status(ws, row, 10)
-        ws.write_string(row, 11, "G_max = omega_max r / V_cruise (the hyperbola's end)", b.f_name)
+        b.formula(ws, row, c.margin, f"=powertrain_gear_ratio_max-{cell(row, c.candidate)}", m, b.f_formula)
+        b.formula(ws, row, c.status, f'=IF(N({cell(row, c.margin)})>=0,"PASS","FAIL")', "PASS" if m >= 0 else "FAIL",
+                  b.f_check)
+        b.colour_status(ws, row, c.status)
+        ws.write_string(row, c.candidate_is, "G_max = omega_max r / V_cruise (the hyperbola's end)", b.f_name)
         row += 1
     if w.dynamic is None:
         why = ("a motor per axle" if acc.axle == "all" else "a datasheet motor")
         row += 1
-        ws.write_string(row, 0, f"No Dynamic and Trace sheets: they show the paper's one-motor table model "
+        ws.write_string(row, c.requirement, f"No Dynamic and Trace sheets: they show the paper's one-motor table model "
                                 f"(motor.curve); this vehicle has {why}. Its acceleration is computed above "
                                 f"(evbook.physics.powertrain).", b.f_name)
         row += 1
     # the issue-12 inputs as given, for the round trip (build --from, check, export)
     row += 1
-    ws.write_string(row, 0, "Powertrain inputs as given (datasheet motors, motors per axle, acceleration "
+    ws.write_string(row, c.requirement, "Powertrain inputs as given (datasheet motors, motors per axle, acceleration "
                             "targets; read back by evbook build --from / check / export)", b.f_name)
-    ws.write_string(row, 4, json.dumps(inp.powertrain_blocks, sort_keys=True), b.f_text)
-    b.define("powertrain_spec", SHEET_REQ, row, 4, unit="text")
+    ws.write_string(row, c.required, json.dumps(inp.powertrain_blocks, sort_keys=True), b.f_text)
+    b.define("powertrain_spec", SHEET_REQ, row, c.required, unit="text")
     return row + 1

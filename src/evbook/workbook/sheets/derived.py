@@ -14,7 +14,7 @@ from __future__ import annotations
 import math
 
 from ...io.units import MPS_PER_MPH, W_PER_HP
-from ..layout import SHEET_REQ
+from ..layout import REQUIREMENTS, SHEET_REQ, SUPPLIER, cell
 from ..formula_meaning import constant
 
 
@@ -24,14 +24,12 @@ def _num(v):
 
 def write_derived(w, row: int) -> int:
     """Write the derived block from ``row`` on the Requirements sheet; return the next free row."""
-    b, ws, d, si = w.b, w.ws_req, w.derived, w.si
+    b, ws, d, si, c = w.b, w.ws_req, w.derived, w.si, REQUIREMENTS
     row += 1
-    ws.write_string(row, 0, "Derived from the dynamic model (Python, eqs. 17-23, root finding to 1e-5 relative)",
-                    b.f_subtitle)
+    ws.write_string(row, c.requirement,
+                    "Derived from the dynamic model (Python, eqs. 17-23, root finding to 1e-5 relative)", b.f_subtitle)
     row += 1
-    heads = ["Vehicle requirement", "Target", "Unit", "Component requirement (defined name)", "Required", "Unit",
-             "US units", "Unit", "Candidate", "Margin", "Status", "How it is limited"]
-    for col, h in enumerate(heads):
+    for col, h in enumerate(c.block_headers):
         ws.write_string(row, col, h, b.f_header)
     row += 1
     t60 = ("=requirements_zero_to_sixty", si["requirements_zero_to_sixty"], "s")
@@ -80,48 +78,48 @@ def write_derived(w, row: int) -> int:
              id(cruise): w.typed_target("requirements_cruise_speed"),
              id(grade): w.typed_target("requirements_grade")}
     for req, target, name, label, value, unit, us, cand, margin_f, status_f, how in rows:
-        ws.write_string(row, 0, req, b.f_text)
-        w.write_target(ws, row, 1, shown.get(id(target), target))
-        ws.write_string(row, 3, f"{label}  [{name}]", b.f_text)
+        ws.write_string(row, c.requirement, req, b.f_text)
+        w.write_target(ws, row, c.target, shown.get(id(target), target))     # the unit beside it (c.target_unit)
+        ws.write_string(row, c.component, f"{label}  [{name}]", b.f_text)
         if _num(value):
-            ws.write_number(row, 4, float(value), b.f_python)
+            ws.write_number(row, c.required, float(value), b.f_python)
         else:
-            ws.write_string(row, 4, str(value), b.f_python_gen)
-        b.define(name, SHEET_REQ, row, 4, unit=unit)
-        ws.write_string(row, 5, unit, b.f_text)
+            ws.write_string(row, c.required, str(value), b.f_python_gen)
+        b.define(name, SHEET_REQ, row, c.required, unit=unit)
+        ws.write_string(row, c.unit, unit, b.f_text)
         if us is not None:
             conv, us_unit = us
             us_val = value / float(conv[1:]) if _num(value) else "n/a"
-            b.formula(ws, row, 6, f'=IF(ISNUMBER({name}),{name}{conv},"n/a")', us_val,
+            b.formula(ws, row, c.us, f'=IF(ISNUMBER({name}),{name}{conv},"n/a")', us_val,
                       b.f_output if _num(us_val) else b.f_formula_gen)
-            ws.write_string(row, 7, us_unit, b.f_text)
+            ws.write_string(row, c.us_unit, us_unit, b.f_text)
         cformula, cvalue = cand
-        b.formula(ws, row, 8, cformula, cvalue, b.f_formula)
-        c_ref = f"I{row + 1}"
-        m_ref = f"J{row + 1}"
+        b.formula(ws, row, c.candidate, cformula, cvalue, b.f_formula)
+        c_ref = cell(row, c.candidate)
+        m_ref = cell(row, c.margin)
         if _num(value):
             mvalue = (cvalue - value) if "{c}-{n}" in margin_f else (value - cvalue)
         else:
             mvalue = "n/a"
-        b.formula(ws, row, 9, margin_f.format(n=name, c=c_ref), mvalue, b.f_formula if _num(mvalue)
+        b.formula(ws, row, c.margin, margin_f.format(n=name, c=c_ref), mvalue, b.f_formula if _num(mvalue)
                   else b.f_formula_gen)
         svalue = "PASS" if _num(mvalue) and mvalue >= 0 else "FAIL"
-        b.formula(ws, row, 10, status_f.format(n=name, m=m_ref), svalue, b.f_check)
-        b.define(f"req_status_{name}", "Requirements", row, 10, unit="PASS/FAIL/STALE")
+        b.formula(ws, row, c.status, status_f.format(n=name, m=m_ref), svalue, b.f_check)
+        b.define(f"req_status_{name}", SHEET_REQ, row, c.status, unit="PASS/FAIL/STALE")
         w.r[f"req_status_{name}"] = svalue
-        b.colour_status(ws, row, 10)
-        ws.write_string(row, 11, how, b.f_name)
+        b.colour_status(ws, row, c.status)
+        ws.write_string(row, c.candidate_is, how, b.f_name)
         row += 1
     return _supplier_block(w, row + 1)
 
 
 def _supplier_block(w, row):
     """Rated (continuous) vs peak motor and battery requirements, as a supplier reads them."""
-    b, ws, si, r, run = w.b, w.ws_req, w.si, w.r, w.dynamic.run
-    ws.write_string(row, 0, "Component requirements for the supplier: rated (continuous, maximum cruise speed) "
-                            "vs peak (0-60 mph run)", b.f_subtitle)
+    b, ws, si, r, run, c = w.b, w.ws_req, w.si, w.r, w.dynamic.run, SUPPLIER
+    ws.write_string(row, REQUIREMENTS.requirement, "Component requirements for the supplier: rated (continuous, "
+                    "maximum cruise speed) vs peak (0-60 mph run)", b.f_subtitle)
     row += 1
-    for col, h in enumerate(["Component", "", "", "Quantity", "Rated", "Unit", "Peak", "Unit"]):
+    for col, h in enumerate(c.headers):
         ws.write_string(row, col, h, b.f_header)
     row += 1
     rated = w.derived.components                  # eq. 4 at the cruise speed (evbook.physics.derive)
@@ -145,15 +143,15 @@ def _supplier_block(w, row):
                      ("=range_trip_energy/drivetrain_efficiency", r["range_trip_energy"] / si["drivetrain_efficiency"]),
                      None, "kWh"))
     for comp, qty, rated, peak, unit in rows:
-        ws.write_string(row, 0, comp, b.f_text)
-        ws.write_string(row, 3, qty, b.f_text)
-        b.formula(ws, row, 4, rated[0], rated[1], b.f_output)
+        ws.write_string(row, c.component, comp, b.f_text)
+        ws.write_string(row, c.quantity, qty, b.f_text)
+        b.formula(ws, row, c.rated, rated[0], rated[1], b.f_output)
         if (comp, qty) == ("Motor", "Torque"):
-            b.define("rated_motor_torque", "Requirements", row, 4, unit="N*m")
+            b.define("rated_motor_torque", SHEET_REQ, row, c.rated, unit="N*m")
             r["rated_motor_torque"] = rated[1]
-        ws.write_string(row, 5, unit, b.f_text)
+        ws.write_string(row, c.rated_unit, unit, b.f_text)
         if peak is not None:
-            b.formula(ws, row, 6, peak[0], peak[1], b.f_output)
-            ws.write_string(row, 7, unit, b.f_text)
+            b.formula(ws, row, c.peak, peak[0], peak[1], b.f_output)
+            ws.write_string(row, c.peak_unit, unit, b.f_text)
         row += 1
     return row

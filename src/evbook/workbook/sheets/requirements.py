@@ -13,7 +13,7 @@ from ...model import equations
 from ...model.equations import REQUIREMENT_FORMULAS
 from ...physics import steady
 from ..cell_values import NOT_AVAILABLE, status_text
-from ..layout import SHEET_REQ
+from ..layout import REQUIREMENTS, SHEET_REQ
 from .acceleration import write_acceleration
 from .derived import write_derived
 from ..formula_meaning import constant
@@ -32,27 +32,13 @@ def _conv_value(conv: str) -> float:
 
 
 def write_requirements(w):
-    b, ws, r = w.b, w.ws_req, w.r
-    ws.set_column("A:A", 34)
-    ws.set_column("B:B", 14)
-    ws.set_column("C:C", 8)
-    ws.set_column("D:D", 72)
-    ws.set_column("E:E", 14)
-    ws.set_column("F:F", 8)
-    ws.set_column("G:G", 13)
-    ws.set_column("H:H", 8)
-    ws.set_column("I:I", 14)
-    ws.set_column("J:J", 14)
-    ws.set_column("K:K", 9)
-    ws.set_column("L:L", 30)
-    headers = ["Vehicle requirement", "Target", "Unit", "Component requirement (defined name)", "Required",
-               "Unit", "US units", "Unit", "Candidate (unit of Required)", "Margin (unit of Required)", "Status",
-               "Candidate is"]
-    row = 3
-    for col, h in enumerate(headers):
-        ws.write_string(row, col, h, b.f_header)
-    ws.freeze_panes(row + 1, 0)
-    row += 1
+    b, ws, r, c = w.b, w.ws_req, w.r, REQUIREMENTS
+    for col, width in enumerate(c.widths):
+        ws.set_column(col, col, width)
+    for col, h in enumerate(c.headers):
+        ws.write_string(c.header_row, col, h, b.f_header)
+    ws.freeze_panes(c.first_row, 0)
+    row = c.first_row
     kw_hp = f"/{constant(W_PER_HP / 1000, 15)}"
     cruise_target = w.typed_target("requirements_cruise_speed")     # in the unit typed (issue 9)
     range_target = w.typed_target("requirements_range") if w.inputs.has_range else None
@@ -118,14 +104,14 @@ def write_requirements(w):
     r = {**r, **w.shown}
     w.req_rows = {}
     for (req, target, name, label, formula, unit, us, cand, margin, status, cand_note) in rows:
-        ws.write_string(row, 0, req, b.f_text)
-        w.write_target(ws, row, 1, target)
-        ws.write_string(row, 3, f"{label}  [{name}]", b.f_text)
+        ws.write_string(row, c.requirement, req, b.f_text)
+        w.write_target(ws, row, c.target, target)        # the unit beside it, in c.target_unit
+        ws.write_string(row, c.component, f"{label}  [{name}]", b.f_text)
         value = r[name]
         fmt = b.f_output if isinstance(value, float) else b.f_formula_gen
-        b.formula(ws, row, 4, formula, value, fmt)
-        b.define(name, SHEET_REQ, row, 4, unit=unit)
-        ws.write_string(row, 5, unit, b.f_text)
+        b.formula(ws, row, c.required, formula, value, fmt)
+        b.define(name, SHEET_REQ, row, c.required, unit=unit)
+        ws.write_string(row, c.unit, unit, b.f_text)
         if us is not None:
             conv, us_unit = us
             if isinstance(value, float):
@@ -137,33 +123,33 @@ def write_requirements(w):
                 us_formula = f'=IF(ISNUMBER({name}),{name}{conv},"n/a")'
             else:
                 us_formula = f"={name}{conv}"
-            b.formula(ws, row, 6, us_formula, us_val,
+            b.formula(ws, row, c.us, us_formula, us_val,
                       b.f_output if isinstance(us_val, float) else b.f_formula_gen)
-            ws.write_string(row, 7, us_unit, b.f_text)
+            ws.write_string(row, c.us_unit, us_unit, b.f_text)
         if cand is not None:
             cformula, cname = cand
             cvalue = r[cname] if cname else w.si["requirements_range"] / 1000
-            b.formula(ws, row, 8, cformula, cvalue, b.f_formula)
+            b.formula(ws, row, c.candidate, cformula, cvalue, b.f_formula)
             if cname:
-                b.define(f"req_{cname}", SHEET_REQ, row, 8, unit=unit)
+                b.define(f"req_{cname}", SHEET_REQ, row, c.candidate, unit=unit)
         if margin is not None:
             mname, mformula = margin
-            b.formula(ws, row, 9, mformula, r[mname], b.f_formula if isinstance(r[mname], float)
+            b.formula(ws, row, c.margin, mformula, r[mname], b.f_formula if isinstance(r[mname], float)
                       else b.f_formula_gen)
-            b.define(f"req_{mname}", SHEET_REQ, row, 9, unit=unit)
+            b.define(f"req_{mname}", SHEET_REQ, row, c.margin, unit=unit)
         if status is not None:
             sname, sformula = status
-            b.formula(ws, row, 10, sformula, r[sname], b.f_check)
-            b.define(f"req_{sname}", SHEET_REQ, row, 10, unit="PASS/FAIL")
-            b.colour_status(ws, row, 10)
-        ws.write_string(row, 11, cand_note, b.f_name)
+            b.formula(ws, row, c.status, sformula, r[sname], b.f_check)
+            b.define(f"req_{sname}", SHEET_REQ, row, c.status, unit="PASS/FAIL")
+            b.colour_status(ws, row, c.status)
+        ws.write_string(row, c.candidate_is, cand_note, b.f_name)
         w.req_rows[name] = row
         row += 1
     row += 1
     if not w.inputs.has_range:
-        ws.write_string(row, 0, f"Driving range: {equations.NO_RANGE_WORDS}", b.f_name)
+        ws.write_string(row, c.requirement, f"Driving range: {equations.NO_RANGE_WORDS}", b.f_name)
         row += 1
-    ws.write_string(row, 0, "The maximum cruise speed sets the rated (continuous) motor and battery power; "
+    ws.write_string(row, c.requirement, "The maximum cruise speed sets the rated (continuous) motor and battery power; "
                     "the 0-60 mph time sets the peak power (Dynamic sheet).", b.f_name)
     row += 1
     if w.derived is not None:
