@@ -459,15 +459,18 @@ def test_horizon_too_short(f150):
 
 
 def test_solver_failure_raises_simulation_error(f150, monkeypatch):
-    import scipy.integrate
+    """A right-hand side that turns NaN: every error estimate is NaN, the step shrinks below the spacing of
+    floats and the integrator gives up; the run says so as a SimulationError (one line for the CLI)."""
+    from evbook.physics import solvers
 
-    class Failed:
-        success = False
-        message = "Required step size is less than spacing between numbers."
+    real = solvers.dormand_prince
 
-    monkeypatch.setattr(scipy.integrate, "solve_ivp", lambda *a, **k: Failed())
+    def poisoned(rhs, *args, **kwargs):
+        return real(lambda t, y: (y[1], math.nan), *args, **kwargs)
+
+    monkeypatch.setattr(solvers, "dormand_prince", poisoned)
     si, motor = f150
-    with pytest.raises(SimulationError, match="Required step size") as info:
+    with pytest.raises(SimulationError, match="step size fell below the spacing of floats") as info:
         simulate_zero_to_sixty(si, motor)
     assert isinstance(info.value, EvbookError)
 

@@ -23,8 +23,9 @@ this module inverts them:
 
 SI units inside (W, N*m, rad/s, m/s, rad); the only exceptions are grades,
 which are also given as slopes in percent (100 tan(theta)) because that is
-how road grades are specified. scipy is imported inside the functions that
-need it.
+how road grades are specified. Roots are found with Brent's method
+(:func:`evbook.physics.solvers.brentq`); scipy's bounded minimiser is imported
+inside the one function that needs it.
 
 Reference: "Requirement Development for Electrical Vehicles Using Simulation
 Tools" (the paper in ``shared/seed``); T. D. Gillespie, *Fundamentals of
@@ -55,7 +56,7 @@ from .dynamics import (
     tractive_force,
 )
 from .energy import total_mass
-from . import coastdown
+from . import coastdown, solvers
 from .roadload import aerodynamic_lift
 from .steady import steady_state
 
@@ -349,8 +350,6 @@ def _smallest_meeting(runs, lo, hi, xtol):
     meets the target anyway (a bound that does not hold, e.g. downhill), it is
     divided by 4 until it does not. Returns (x, u = ln x).
     """
-    from scipy.optimize import brentq
-
     u_hi = math.log(hi)
     u_lo = math.log(min(lo, hi))
     for _ in range(60):
@@ -361,7 +360,7 @@ def _smallest_meeting(runs, lo, hi, xtol):
         return math.exp(u_lo), u_lo                      # meets the target at any value tried
     if runs.excess(u_hi) > 0.0:
         raise ValueError("the upper bracket does not meet the target")
-    u = brentq(runs.excess, u_lo, u_hi, xtol=xtol)
+    u = solvers.brentq(runs.excess, u_lo, u_hi, xtol=xtol)
     return math.exp(u), u
 
 
@@ -651,8 +650,6 @@ def gear_ratio_window(si, motor, *, xtol=XTOL, samples=GEAR_SAMPLES):
     minimised (bounded Brent on ln G) between the fastest sample's
     neighbours before the window is declared empty.
     """
-    from scipy.optimize import brentq, minimize_scalar
-
     target = si["requirements_zero_to_sixty"]
     runs = _Runs(lambda g: (dict(si, drivetrain_gear_ratio=g), motor), target)
     radius = si["vehicle_wheel_radius"]
@@ -673,6 +670,8 @@ def gear_ratio_window(si, motor, *, xtol=XTOL, samples=GEAR_SAMPLES):
     k = int(np.argmin(times))
     best_u, best_t = us[k], float(times[k])
     if best_t > target and 0 < k < len(us) - 1:   # a narrow window between samples?
+        from scipy.optimize import minimize_scalar   # rare: scipy's import is not paid by every build
+
         res = minimize_scalar(runs.time, bounds=(us[k - 1], us[k + 1]), method="bounded",
                               options={"xatol": xtol})
         u_min = float(res.x)
@@ -701,11 +700,11 @@ def gear_ratio_window(si, motor, *, xtol=XTOL, samples=GEAR_SAMPLES):
     if i == 0:                                   # even the smallest ratio tried meets the target
         g_min = math.exp(us[0])
     else:
-        g_min = math.exp(brentq(runs.excess, us[i - 1], us[i], xtol=xtol))
+        g_min = math.exp(solvers.brentq(runs.excess, us[i - 1], us[i], xtol=xtol))
     if j == len(us) - 1:
         g_max, upper = g_top, top_words
     else:
-        g_max, upper = math.exp(brentq(runs.excess, us[j], us[j + 1], xtol=xtol)), "0-60 time"
+        g_max, upper = math.exp(solvers.brentq(runs.excess, us[j], us[j + 1], xtol=xtol)), "0-60 time"
     note = {"motor speed at cruise": " (upper end: the motor's speed limit at the cruise speed)",
             "motor speed at 60 mph": " (upper end: the motor's speed limit at 60 mph)",
             "0-60 time": " (both ends: the 0-60 time)"}[upper]
@@ -769,8 +768,6 @@ def top_speed(si, motor):
     from rest, the vehicle cannot pass the first such speed, so it is the top
     speed even if the force exceeds the load again higher up.
     """
-    from scipy.optimize import brentq
-
     grade = si["environment_grade"]
     v_lim = float(motor_speed_limit_vehicle_speed(si, motor))
     v_in = v_lim
@@ -795,7 +792,7 @@ def top_speed(si, motor):
         return TopSpeed(v_lim, "motor speed limit", _limited_by(f), v_lim,
                         f"{v_lim * 3.6:.4g} km/h: the motor's speed limit ({motor.max_speed * 30 / math.pi:.5g} rpm)")
     k = int(bad[0])
-    v = brentq(lambda x: float(net(x)), float(grid[k - 1]), float(grid[k]), xtol=1e-12, rtol=1e-15)
+    v = solvers.brentq(lambda x: float(net(x)), float(grid[k - 1]), float(grid[k]), xtol=1e-12, rtol=1e-15)
     f = tractive_forces(si, motor, v, grade)
     if v > limiter:
         return _limited_top_speed(si, motor, grade, v_lim, limiter)
@@ -838,8 +835,6 @@ class GradeLimit:
 
 
 def _grade_limit(si, motor, speed):
-    from scipy.optimize import brentq
-
     def net(theta):
         return float(available_tractive_force(si, motor, speed, theta) - road_load_force(si, speed, theta))
 
@@ -852,7 +847,7 @@ def _grade_limit(si, motor, speed):
     if net(hi) > 0.0:
         theta = hi
     else:
-        theta = brentq(net, lo, hi, xtol=1e-13, rtol=1e-15)
+        theta = solvers.brentq(net, lo, hi, xtol=1e-13, rtol=1e-15)
     limited = _limited_by(tractive_forces(si, motor, speed, theta), motor)
     slope = float(slope_percent(theta))
     return GradeLimit(speed, theta, slope, limited,

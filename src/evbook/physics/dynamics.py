@@ -18,9 +18,10 @@ fraction is c/L, so ``b = L (1 - front_weight_fraction)``.
 
 The physics lives in small pure functions that take SI values and work
 elementwise on numpy arrays; :func:`simulate_zero_to_sixty` integrates them
-with :func:`scipy.integrate.solve_ivp`. scipy (and pandas, for
-``to_pandas``) is imported inside the functions that need it, so importing
-this module stays cheap.
+with the Dormand-Prince 5(4) pair of :func:`evbook.physics.solvers.dormand_prince` (the method of
+MATLAB's ode45, which the paper's Simulink model used, and of scipy's ``solve_ivp(method="RK45")``,
+which ``tests/test_solvers.py`` checks it against). pandas (for ``to_pandas``) is imported inside the
+functions that need it, so importing this module stays cheap.
 
 Reference: "Requirement Development for Electrical Vehicles Using Simulation
 Tools" (the paper in ``shared/seed``), Section III; T. D. Gillespie,
@@ -35,7 +36,7 @@ from dataclasses import dataclass, field, fields
 
 import numpy as np
 
-from . import coastdown
+from . import coastdown, solvers
 from .energy import total_mass
 from ..errors import SimulationError
 from ..io.inputs import rear_drive_possible
@@ -941,8 +942,6 @@ def _segments(vehicle, model, v_end, grid, limited_on_grid):
     go (sign changes of the margin on the grid, refined with brentq).
     Neighbouring intervals with the same force formula are merged.
     """
-    from scipy.optimize import brentq
-
     cuts = [v for v in vehicle.breakpoint_speeds.tolist() if 0.0 < v < v_end]
     cuts += model.cap_switches(v_end)
     for k in np.flatnonzero(limited_on_grid[1:] != limited_on_grid[:-1]):
@@ -951,7 +950,7 @@ def _segments(vehicle, model, v_end, grid, limited_on_grid):
             break
         g_lo, g_hi = model.margin(lo), model.margin(hi)
         if g_lo * g_hi < 0.0:
-            cuts.append(brentq(model.margin, lo, hi, xtol=1e-13, rtol=4 * np.finfo(float).eps))
+            cuts.append(solvers.brentq(model.margin, lo, hi, xtol=1e-13, rtol=4 * np.finfo(float).eps))
         else:
             cuts.append(hi if g_hi == 0.0 else lo)
     edges = [0.0] + sorted(set(c for c in cuts if 0.0 < c < v_end)) + [v_end]
@@ -966,16 +965,15 @@ def _segments(vehicle, model, v_end, grid, limited_on_grid):
 
 
 def _integrate(model, segments, rtol, atol, max_time):
-    """solve_ivp on each smooth segment, from rest; a terminal event ends each
-    one at its upper speed.
+    """The Dormand-Prince 5(4) integrator (:func:`evbook.physics.solvers.dormand_prince`, the method of
+    ode45 and of scipy's RK45) on each smooth segment, from rest; a terminal event ends each one at its
+    upper speed.
 
     Returns ``(t_end, y_end, starts, solutions, durations, complete)``:
     ``durations`` pairs each segment's mode with its duration [s];
     ``complete`` is False when the horizon came first.
     """
-    from scipy.integrate import solve_ivp
-
-    t0, y0 = 0.0, [0.0, 0.0]
+    t0, y0 = 0.0, (0.0, 0.0)
     starts, solutions, durations = [], [], []
     for lo, hi, mode in segments:
         if t0 >= max_time:
@@ -989,21 +987,15 @@ def _integrate(model, segments, rtol, atol, max_time):
         def reach(t, y, hi=hi):
             return y[1] - hi
 
-        reach.terminal = True
-        reach.direction = 1.0
-        sol = solve_ivp(rhs, (t0, max_time), y0, method="RK45", rtol=rtol, atol=atol,
-                        events=reach, dense_output=True)
+        sol = solvers.dormand_prince(rhs, t0, y0, max_time, rtol=rtol, atol=atol, event=reach)
         if not sol.success:
             raise SimulationError(f"0-60 mph integration failed: {sol.message}")
         starts.append(t0)
         solutions.append(sol.sol)
-        if sol.t_events[0].size == 0:                         # horizon reached first
-            t1, y1 = float(sol.t[-1]), sol.y[:, -1]
-            durations.append((mode, t1 - t0))
-            return t1, y1, starts, solutions, durations, False
-        t1, y1 = float(sol.t_events[0][0]), sol.y_events[0][0]
-        durations.append((mode, t1 - t0))
-        t0, y0 = t1, y1
+        durations.append((mode, sol.t - t0))
+        if not sol.event:                                     # horizon reached first
+            return sol.t, sol.y, starts, solutions, durations, False
+        t0, y0 = sol.t, sol.y
     return t0, y0, starts, solutions, durations, True
 
 
@@ -1077,7 +1069,8 @@ def simulate_zero_to_sixty(si: dict, motor, *, rtol: float = RTOL, atol: float =
     motor : evbook.io.inputs.MotorCurve
         Full-load curve: ``speed`` [rad/s], ``torque`` [N*m], ``efficiency`` [-].
     rtol, atol : float
-        Tolerances of :func:`scipy.integrate.solve_ivp` (RK45); the state is
+        Tolerances of the Dormand-Prince 5(4) integrator (:func:`evbook.physics.solvers.dormand_prince`,
+        as scipy's RK45); the state is
         (distance [m], speed [m/s]).
     max_time : float
         Horizon [s]; a run slower than this is reported as not reaching 60 mph.
@@ -1113,13 +1106,13 @@ def simulate_zero_to_sixty(si: dict, motor, *, rtol: float = RTOL, atol: float =
     battery cap starts or stops binding (a quadratic per table segment) and
     where the tyre limit takes over or lets go (sign changes on a speed grid,
     refined with brentq). The run is integrated segment by segment, one
-    :func:`~scipy.integrate.solve_ivp` (RK45) call per segment with a terminal
+    Dormand-Prince 5(4) integration (:func:`~evbook.physics.solvers.dormand_prince`) per segment with a terminal
     event at its upper speed; within a segment the force formula is frozen,
     and its smooth extension is used for the stages that overshoot the
     boundary, so the integrator never sees a kink. The error then follows the
     tolerances: ~2e-6 s on the F-150's 0-60 time at the defaults and ~1e-7 s
     at 1e-8, against an independent quadrature of dt = dV / a(V)
-    (``tests/test_dynamics.py``); one solve_ivp call across the kinks gives
+    (``tests/test_dynamics.py``); one integration across the kinks gives
     errors of 1e-5 to 1e-4 s that do not shrink with the tolerance
     (``benchmarks/bench_dynamics.py``). The dense output behind
     :meth:`~ZeroToSixtyResult.trace` is as accurate. The share of time

@@ -20,10 +20,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from scipy.optimize import brentq
-
 from ..io.powertrain_inputs import AccelerationTarget
 from . import powertrain as pt
+from .solvers import brentq
 
 #: Relative tolerance of the derived battery power and torque scale.
 XTOL = 1e-5
