@@ -75,3 +75,27 @@ def test_page_breaks_never_cut_a_chart():
     for brk in info["breaks"]:
         assert not (25 < brk <= r1), (brk, r1)
     assert info["pages"] == len(info["breaks"]) + 1 >= 2
+
+
+def test_layout_changes_no_formula_and_no_value():
+    """evbook check compares the cells of a build that skips the layout (render(layout=False)): fitting the
+    columns and rows, wrapping and merging long text and the page setup must leave every formula, value
+    and defined name as the laid-out workbook has them."""
+    from evbook.io.loader import from_data
+    from evbook.model.pipeline import compute_models
+    from evbook.verify.check import _book_cells
+    from evbook.workbook.writer import render
+
+    from vehicles import VEHICLES, variant
+
+    for key in ("f150", "van_uphill"):
+        inp = from_data(variant(**VEHICLES[key]))
+        m = compute_models(inp)
+        args = (inp, m.results, m.dynamic, m.derived, m.studies, m.acceleration, m.cycles)
+        laid_out = render(*args, package=False)[1]
+        bare = render(*args, package=False, layout=False)[1]
+        assert laid_out.sheets[0].merged_spans or any(ws.merged_spans for ws in laid_out.sheets), \
+            "the layout merged no cell: the comparison would not cover merges"
+        a, b = _book_cells(laid_out), _book_cells(bare)
+        assert len(a.formulas) > 1000 and a.formulas == b.formulas, key
+        assert a.values == b.values and a.names == b.names, key

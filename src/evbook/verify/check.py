@@ -146,13 +146,24 @@ class _Cells:
 
 
 def _read_cells(path, wb) -> _Cells:
-    """Formulas and names of `wb` (opened normally) and every cached value of `path` (one ``data_only`` load)."""
+    """Formulas and names of `wb` and every cached value of `path`: from `wb` itself when it is a
+    :class:`~evbook.workbook.readback.Snapshot` read in one pass, else from one more ``data_only`` load."""
     import openpyxl
     from openpyxl.cell.read_only import EmptyCell
 
     formulas = engines._formula_cells_of(wb) if wb is not None else {}
     names = {name: dn.attr_text for name, dn in wb.defined_names.items()} if wb is not None else {}
     values = {}
+    if getattr(wb, "has_cached_values", False):         # a Snapshot read in one pass: no second read
+        for ws in wb.worksheets:
+            title = ws.title
+            for coord, c in ws.cells.items():
+                value, kind = c.cached if c.data_type == "f" else (c.value, c.data_type)
+                if value is None:
+                    continue
+                values[(title, coord)] = (engines.EngineError(str(value)) if kind == "e"
+                                          else engines._plain(value, wb.epoch))
+        return _Cells(formulas, values, names)
     ro = openpyxl.load_workbook(str(path), data_only=True, read_only=True)
     try:
         for ws in ro.worksheets:
@@ -199,10 +210,11 @@ def _book_cells(book) -> _Cells:
 
 
 def _render(inputs):
-    """(models, the bytes of the workbook evbook builds from `inputs`, its Book)."""
+    """(models, the bytes of the workbook evbook builds from `inputs`, its Book): its cells, not laid out
+    (column fitting and page setup change no formula or value, tests/test_sheetlayout.py)."""
     models = compute_models(inputs)
     data, book = render(inputs, models.results, models.dynamic, models.derived, models.studies,
-                        models.acceleration, models.cycles, package=False)
+                        models.acceleration, models.cycles, package=False, layout=False)
     return models, data, book
 
 

@@ -68,6 +68,7 @@ import os
 import shutil
 import signal
 import subprocess
+import sys
 import tempfile
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
@@ -193,6 +194,13 @@ def _excel_serial(value, epoch) -> float:
 
 def _plain(value, epoch=None):
     """Convert an engine's or openpyxl's value to a plain Python value."""
+    kind = type(value)
+    if kind is float or kind is bool:         # the common cases first: 40,000 cells for the F-150
+        return value
+    if kind is int:
+        return float(value)
+    if kind is str:                           # exactly str: not EngineError, not schedula's EMPTY
+        return value
     import numpy as np
 
     if value is None or isinstance(value, EngineError):
@@ -217,19 +225,15 @@ def _plain(value, epoch=None):
 def _is_empty(value) -> bool:
     # The formulas package (through schedula) marks an empty value with the
     # str subclass ``schedula.EMPTY``; test it before treating strs as text.
-    try:
-        import schedula
-    except ImportError:  # pragma: no cover
-        return False
-    return value is schedula.EMPTY
+    schedula = sys.modules.get("schedula")    # not imported: no value of the formulas engine exists
+    return schedula is not None and value is schedula.EMPTY
 
 
 def _is_xlerror(value) -> bool:
-    try:
-        from formulas.tokens.operand import XlError
-    except ImportError:  # pragma: no cover - other formulas versions
+    operand = sys.modules.get("formulas.tokens.operand")     # not imported: no XlError exists
+    if operand is None:
         return type(value).__name__ == "XlError"
-    return isinstance(value, XlError)
+    return isinstance(value, operand.XlError)
 
 
 # --------------------------------------------------------------------------

@@ -76,10 +76,52 @@ def open_workbook(path, data_only=False, data: bytes | None = None, snapshot: bo
 
 
 class _SnapCell:
-    __slots__ = ("coordinate", "value", "data_type")
+    __slots__ = ("coordinate", "value", "data_type", "cached")
 
-    def __init__(self, coordinate, value, data_type):
+    def __init__(self, coordinate, value, data_type, cached=None):
         self.coordinate, self.value, self.data_type = coordinate, value, data_type
+        self.cached = cached          # a formula cell's cached (value, data_type), when read in one pass
+
+
+def _both_parser():
+    """openpyxl's sheet parser, made to keep a formula cell's cached value beside its formula.
+
+    openpyxl reads either the formulas or the cached values of a workbook (``data_only``); this parser
+    parses each formula cell a second time as ``data_only`` would, so one pass over the XML gives both.
+    """
+    from openpyxl.worksheet._reader import WorkSheetParser
+
+    class BothParser(WorkSheetParser):
+        def parse_cell(self, element):
+            cell = super().parse_cell(element)
+            if cell["data_type"] == "f":
+                counter, self.data_only = self.col_counter, True
+                try:
+                    cached = super().parse_cell(element)
+                finally:
+                    self.data_only, self.col_counter = False, counter
+                cell["cached"] = (cached["value"], cached["data_type"])
+            return cell
+
+    return BothParser
+
+
+def _read_sheet_once(ro_wb, ws, parser_class):
+    """{coordinate: _SnapCell} of a read-only sheet, formulas with their cached values (one parse)."""
+    from openpyxl.utils.cell import get_column_letter
+
+    cells, max_row, max_col = {}, 0, 0
+    with ro_wb._archive.open(ws._worksheet_path) as src:
+        parser = parser_class(src, ws._shared_strings, data_only=False, epoch=ro_wb.epoch,
+                              date_formats=ro_wb._date_formats, timedelta_formats=ro_wb._timedelta_formats)
+        for _, row in parser.parse():
+            for c in row:
+                if c["value"] is None:
+                    continue
+                coord = f"{get_column_letter(c['column'])}{c['row']}"
+                cells[coord] = _SnapCell(coord, c["value"], c["data_type"], c.get("cached"))
+                max_row, max_col = max(max_row, c["row"]), max(max_col, c["column"])
+    return cells, max_row, max_col
 
 
 class _SnapSheet:
@@ -113,16 +155,31 @@ class Snapshot:
         self.epoch = ro_wb.epoch
         self.sheetnames = list(ro_wb.sheetnames)
         self._sheets = {}
+        #: True when every formula cell also holds its cached value (:attr:`_SnapCell.cached`): the sheets
+        #: were parsed once for both (``ro_wb`` opened with ``data_only=False``), and ``evbook check``
+        #: need not read the file a second time
+        self.has_cached_values = False
         try:
+            parser_class = None
+            if not ro_wb.data_only:
+                try:
+                    parser_class = _both_parser()
+                    ro_wb._archive, ro_wb._date_formats, ro_wb._timedelta_formats   # noqa: B018
+                except (ImportError, AttributeError):      # another openpyxl: read as openpyxl does
+                    parser_class = None
             for ws in ro_wb.worksheets:
-                cells, max_row, max_col = {}, 0, 0
-                for row in ws.iter_rows():
-                    for c in row:
-                        if isinstance(c, EmptyCell) or c.value is None:
-                            continue
-                        cells[c.coordinate] = _SnapCell(c.coordinate, c.value, c.data_type)
-                        max_row, max_col = max(max_row, c.row), max(max_col, c.column)
+                if parser_class is not None:
+                    cells, max_row, max_col = _read_sheet_once(ro_wb, ws, parser_class)
+                else:
+                    cells, max_row, max_col = {}, 0, 0
+                    for row in ws.iter_rows():
+                        for c in row:
+                            if isinstance(c, EmptyCell) or c.value is None:
+                                continue
+                            cells[c.coordinate] = _SnapCell(c.coordinate, c.value, c.data_type)
+                            max_row, max_col = max(max_row, c.row), max(max_col, c.column)
                 self._sheets[ws.title] = _SnapSheet(ws.title, cells, max_row, max_col)
+            self.has_cached_values = parser_class is not None
         finally:
             ro_wb.close()
 

@@ -161,14 +161,19 @@ class Writer:
         return out
 
 def render(inputs: Inputs, results: dict | None = None, dynamic=None, derived=None,
-           studies=None, acceleration=None, cycles=None, package: bool = True) -> tuple[bytes, Book]:
+           studies=None, acceleration=None, cycles=None, package: bool = True,
+           layout: bool = True) -> tuple[bytes, Book]:
     """Lay out the whole workbook in memory and return its bytes.
 
     ``dynamic`` is a :class:`evbook.model.dynamic.DynamicResults` (or None
     for a workbook without the dynamic sheets). ``package=False`` lays out
     the cells only (``evbook check`` reads them from the Book) and returns
-    no bytes: the zip is never written.
+    no bytes: the zip is never written. ``layout=False`` (only with
+    ``package=False``) also skips fitting the columns and rows and the page
+    setup, which change formats and merges but no cell's formula or value.
     """
+    if not layout and package:
+        raise ValueError("a packaged workbook is always laid out")
     if results is None:
         results = steady.steady_state(inputs.si)
     results = dict(results)
@@ -199,7 +204,7 @@ def render(inputs: Inputs, results: dict | None = None, dynamic=None, derived=No
     write_names(w)
     w.write_banners()
     write_record(book, inputs)          # the hidden record of what this build wrote
-    book.print_report = book.finish(inputs.name, w.page_setup())
+    book.print_report = book.finish(inputs.name, w.page_setup()) if layout else {}
     if not package:
         return b"", book
     wb.close()
