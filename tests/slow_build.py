@@ -15,15 +15,19 @@ import time
 from evbook.io import safefile
 
 
-def main():
-    delay = float(sys.argv[1])
+def slow_hook(delay: float):
+    """The hook: ``stage <name>`` on stderr, then a pause of ``delay`` seconds (also used by tests/_forkrun.py)."""
 
     def hook(stage, path):
         sys.stderr.write(f"stage {stage}\n")
         sys.stderr.flush()
         time.sleep(delay)
 
-    safefile.HOOK = hook
+    return hook
+
+
+def main():
+    safefile.HOOK = slow_hook(float(sys.argv[1]))
     from evbook.cli import main as cli
 
     cli.main(args=sys.argv[2:], prog_name="evbook")

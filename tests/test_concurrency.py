@@ -1,8 +1,11 @@
 """Issue 15: two builds to one path, builds killed mid-write, and what is left behind.
 
 The overlap and the kill points are forced by test-only hooks set here (a
-monkeypatched :data:`evbook.io.safefile.HOOK`, or ``tests/slow_build.py``
-which sets it in a child process); evbook reads no environment variable for it.
+monkeypatched :data:`evbook.io.safefile.HOOK`, or the hook of
+``tests/slow_build.py`` set in a child process); evbook reads no environment
+variable for it. The processes are forked from this one (tests/_forkrun.py:
+a real separate process running the evbook command line, without a fresh
+interpreter's second of imports).
 """
 
 from __future__ import annotations
@@ -10,8 +13,6 @@ from __future__ import annotations
 import hashlib
 import os
 import random
-import subprocess
-import sys
 import threading
 import time
 from pathlib import Path
@@ -22,10 +23,8 @@ from evbook.io import safefile
 from evbook.workbook.build import OverwriteRefused, build_workbook
 from evbook.workbook.readback import read_inputs
 
+import _forkrun
 from vehicles import variant, write_yaml
-
-HERE = Path(__file__).resolve().parent
-SLOW = [sys.executable, str(HERE / "slow_build.py")]
 
 
 def sha(path: Path) -> str:
@@ -33,8 +32,12 @@ def sha(path: Path) -> str:
 
 
 def steady(**changes):
-    """A quick vehicle: the template without the motor and the trade-off studies (the write path is the same)."""
-    return variant(motor=None, studies__sweeps=None, studies__sensitivity=None, **changes)
+    """A quick vehicle: the template without the motor and the trade-off studies, and with one drive cycle (its
+    range cycle, udds) of the four; the write path is the same. Its workbook (~146 KB) is still written in
+    three chunks, so a kill at ``chunk`` leaves a partial temporary file; it builds in ~0.16 s of CPU where the
+    four cycles took ~0.49 s, and reads back (the guard of every build over it) in ~0.14 s where they took
+    ~0.48 s (six charts for openpyxl to parse instead of nine, shorter traces)."""
+    return variant(motor=None, studies__sweeps=None, studies__sensitivity=None, cycles=["udds"], **changes)
 
 
 def debris(folder: Path, keep: set) -> list:
@@ -45,6 +48,14 @@ def test_two_builds_to_one_path_forced_to_overlap_20_rounds(tmp_path, monkeypatc
     """A holds the lock while writing; B arrives meanwhile, waits, then refuses: its inputs differ from A's."""
     a_yaml = write_yaml(tmp_path / "a.yaml", steady())
     b_yaml = write_yaml(tmp_path / "b.yaml", steady(battery__mass="1100 lb"))
+    # each build alone, for the bytes a round must leave (a build is deterministic), read back once
+    ref = tmp_path / "ref"
+    ref.mkdir()
+    ref_bytes = {}
+    for source, mass in ((a_yaml, "1000 lb"), (b_yaml, "1100 lb")):
+        build_workbook(source, ref / f"{source.stem}.xlsx")
+        assert read_inputs(ref / f"{source.stem}.xlsx").items["battery_mass"].as_text == mass
+        ref_bytes[source] = (ref / f"{source.stem}.xlsx").read_bytes()
     real_enter = safefile.OutputLock.__enter__
     outcomes = []
     for rnd in range(20):
@@ -92,9 +103,8 @@ def test_two_builds_to_one_path_forced_to_overlap_20_rounds(tmp_path, monkeypatc
         assert results["first"] == 0
         code, message = results["second"]
         assert code == 3 and "inputs differ" in message and "battery.mass" in message, message
-        # one complete workbook: the first build's, readable, with its inputs
-        expected_mass = "1000 lb" if first is a_yaml else "1100 lb"
-        assert read_inputs(out).items["battery_mass"].as_text == expected_mass
+        # one complete workbook: the first build's, byte for byte (readable, with its inputs: checked above)
+        assert out.read_bytes() == ref_bytes[first], f"round {rnd}: not the first build's workbook"
         assert debris(folder, {"book.xlsx"}) == []
         outcomes.append(code)
     assert outcomes == [3] * 20
@@ -105,13 +115,11 @@ def test_two_processes_the_second_waits_then_refuses(tmp_path):
     a = write_yaml(tmp_path / "a.yaml", steady())
     b = write_yaml(tmp_path / "b.yaml", steady(battery__mass="1100 lb"))
     out = tmp_path / "book.xlsx"
-    slow = subprocess.Popen([*SLOW, "0.4", "build", str(a), "-o", str(out)], stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True)
+    slow = _forkrun.start(["build", a, "-o", out], slow=0.4)
     for line in slow.stderr:                         # wait until it holds the lock and writes
         if line.startswith("stage chunk"):
             break
-    fast = subprocess.run([sys.executable, "-m", "evbook.cli", "build", str(b), "-o", str(out)],
-                          capture_output=True, text=True, timeout=120)
+    fast = _forkrun.run(["build", b, "-o", out], timeout=120)
     slow.communicate(timeout=120)
     assert slow.returncode == 0
     assert fast.returncode == 3, fast.stderr
@@ -153,22 +161,23 @@ def test_sigkill_at_random_points_20_rounds(tmp_path):
         out.write_bytes(old_bytes)
         stage = STAGES[rnd % len(STAGES)] if rnd < len(STAGES) else rng.choice(STAGES)
         extra = rng.uniform(0, 0.05)
-        proc = subprocess.Popen([*SLOW, "0.05", "build", str(new_yaml), "-o", str(out), "--force"],
-                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        proc = _forkrun.start(["build", new_yaml, "-o", out, "--force"], slow=0.05, stdout=False)
         for line in proc.stderr:
             if line.strip() == f"stage {stage}":
                 break
         time.sleep(extra)
         proc.kill()
-        proc.wait(30)
+        code = proc.wait(30)
+        # killed by the SIGKILL (-9); only after the last stage may the build have finished first
+        assert code == -9 or (stage == "renamed" and code == 0), f"round {rnd} ({stage}): exit {code}"
+        proc.stderr.close()
         seen[stage] = seen.get(stage, 0) + 1
         now = out.read_bytes()
         assert now in (old_bytes, new_bytes), f"round {rnd} ({stage}): a half-written workbook"
         if stage != "renamed":
             assert now == old_bytes, f"round {rnd}: killed at {stage}, before the rename, yet the file changed"
         # the next build (the same command, not killed)
-        done = subprocess.run([sys.executable, "-m", "evbook.cli", "build", str(new_yaml), "-o", str(out), "--force"],
-                              capture_output=True, text=True, timeout=120)
+        done = _forkrun.run(["build", new_yaml, "-o", out, "--force"], timeout=120)
         assert done.returncode == 0, done.stderr
         assert out.read_bytes() == new_bytes
         left = debris(folder, {"book.xlsx"})
