@@ -23,7 +23,8 @@ from _lo import require_libreoffice
 from evbook.cli import main
 from evbook.io import loader
 from evbook.physics import derive, dynamics, steady
-from evbook.verify.engines import cached_values, defined_names, recalculate_formulas, recalculate_libreoffice
+from evbook.verify.engines import (FormulasModel, cached_values, defined_names, recalculate_formulas,
+                                   recalculate_libreoffice)
 from evbook.workbook.build import build_workbook
 from vehicles import ROOT, variant, write_yaml
 
@@ -228,12 +229,12 @@ def test_paper_terms_as_coefficients_give_every_workbook_value_formulas(tmp_path
     pb, cb = tmp_path / "p.xlsx", tmp_path / "c.xlsx"
     build_workbook(p_yaml, pb)
     build_workbook(c_yaml, cb)
-    pv, cv = _named_values(pb, recalculate_formulas(pb)), _named_values(cb, recalculate_formulas(cb))
-    _compare_books(pb, cb, pv, cv)
+    p_recalculated, c_recalculated = recalculate_formulas(pb), recalculate_formulas(cb)
+    _compare_books(pb, cb, _named_values(pb, p_recalculated), _named_values(cb, c_recalculated))
     # and the measured workbook's formulas reproduce its own cached values
     cached = cached_values(cb)
-    recalculated = recalculate_formulas(cb)
-    assert all(_close(cached[k], recalculated[k], 1e-9) for k in cached)
+    assert len(cached) > 1000
+    assert all(_close(cached[k], c_recalculated[k], 1e-9) for k in cached)
 
 
 @pytest.mark.libreoffice
@@ -268,11 +269,11 @@ def test_workbook_shows_the_split_as_live_formulas(tmp_path):
     assert formula["equivalent_drag_area"] == "=2*vehicle_road_load_c/environment_air_density"
     assert "equivalent_rolling_resistance_coefficient" in formula["resistance_per_mass"]
     # edit the battery mass as an engineer would: only the rolling part moves
-    from evbook.verify.engines import FormulasModel
     sheet, cell = dn["battery_mass"]
     row = cell.replace("$", "").lstrip("ABCDEFGHIJKLMNOPQRSTUVWXYZ")
-    base = recalculate_formulas(book)
-    edited = FormulasModel(book).calculate({(sheet, f"C{row}"): 1600.0})      # lb, as typed
+    model = FormulasModel(book)                  # compiled once; calculate() leaves the model as loaded
+    base = model.calculate()
+    edited = model.calculate({(sheet, f"C{row}"): 1600.0})      # lb, as typed
     at = lambda vals, n: vals[(dn[n][0], dn[n][1].replace("$", ""))]  # noqa: E731
     assert at(edited, "cruise_drag_force") == pytest.approx(at(base, "cruise_drag_force"), rel=1e-15)
     assert at(edited, "rolling_resistance") - at(base, "rolling_resistance") == \
