@@ -11,6 +11,29 @@ import pytest
 from vehicles import TEMPLATE, VEHICLES, variant, write_yaml
 
 
+#: Session fixtures that are slow to make (compiling the F-150's ~1,400 formulas in the formulas engine takes
+#: ~15 s): with ``-n`` (``--dist loadgroup``, pyproject.toml) every test that uses one runs on the same
+#: worker, so each is made once per run rather than once per worker.
+SHARED_SLOW_FIXTURES = ("f150_engine", "f150_model")
+
+
+#: Names that, called in a test's body or used as its fixtures, recompute a whole workbook with the formulas
+#: engine (5-20 s each): such a test is marked ``formulas``.
+FORMULAS_ENGINE_CALLS = {"recalculate_formulas", "FormulasModel"}
+FORMULAS_FIXTURES = {"f150_engine", "f150_model", "formulas_model"}
+
+
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        used = [name for name in SHARED_SLOW_FIXTURES if name in getattr(item, "fixturenames", ())]
+        if used:
+            item.add_marker(pytest.mark.xdist_group("formulas-f150"))
+        code = getattr(getattr(item, "function", None), "__code__", None)
+        if FORMULAS_FIXTURES & set(getattr(item, "fixturenames", ())) or (
+                code is not None and FORMULAS_ENGINE_CALLS & set(code.co_names)):
+            item.add_marker(pytest.mark.formulas)
+
+
 @pytest.fixture(scope="session")
 def built_books(tmp_path_factory):
     """Every vehicle of VEHICLES built once: {key: (yaml path, xlsx path)}."""

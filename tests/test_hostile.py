@@ -19,6 +19,9 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE / "hostile"))
 
 import corpus  # noqa: E402
+import pytest  # noqa: E402
+
+pytestmark = pytest.mark.slow          # ~260 cases in forked processes: about a minute on two cores
 
 
 def test_the_corpus_covers_every_group_of_the_issue():
