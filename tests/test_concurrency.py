@@ -44,6 +44,7 @@ def debris(folder: Path, keep: set) -> list:
     return sorted(n for n in os.listdir(folder) if n not in keep)
 
 
+@pytest.mark.slow
 def test_two_builds_to_one_path_forced_to_overlap_20_rounds(tmp_path, monkeypatch):
     """A holds the lock while writing; B arrives meanwhile, waits, then refuses: its inputs differ from A's."""
     a_yaml = write_yaml(tmp_path / "a.yaml", steady())
@@ -141,6 +142,7 @@ def test_a_second_build_refuses_after_the_bounded_wait_naming_the_other(tmp_path
 STAGES = ["locked", "chunk", "written", "linked", "renamed"]
 
 
+@pytest.mark.slow
 def test_sigkill_at_random_points_20_rounds(tmp_path):
     """Kill a --force rebuild at a random stage of its write; the old file survives byte for byte (or the new
     one is complete, if the kill came after the rename), and the next build leaves only the backup the user
