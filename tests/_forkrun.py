@@ -118,12 +118,27 @@ class Forked:
         return got.get("stdout"), got.get("stderr")
 
 
+def _stop_tqdm_monitor():
+    """Stop the monitor thread tqdm starts for the formulas engine's progress bar (an earlier test in this
+    worker may have run that engine), and keep it from starting again: then no other thread runs at the fork."""
+    tqdm = sys.modules.get("tqdm")
+    if tqdm is None:
+        return
+    tqdm.tqdm.monitor_interval = 0
+    monitor = getattr(tqdm.tqdm, "monitor", None)
+    if monitor is not None:
+        monitor.exit()
+        monitor.join(5)
+        tqdm.tqdm.monitor = None
+
+
 def start(args, *, slow=None, stdout=True, stderr=True) -> Forked:
     """Fork a child that runs ``evbook <args>``; ``stdout``/``stderr``: pipe them (True) or send to /dev/null.
 
     ``slow``: seconds to pause at each stage of the output write (the hook of tests/slow_build.py).
     """
     args = [str(a) for a in args]
+    _stop_tqdm_monitor()
     others = [t.name for t in threading.enumerate() if t is not threading.current_thread()]
     if others:
         raise RuntimeError(f"not forking with other threads running: {others}")
