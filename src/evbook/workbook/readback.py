@@ -370,7 +370,7 @@ def read_inputs(path, wb=None, data: bytes | None = None) -> inputs_mod.Inputs:
     """
     path = Path(path)
     if wb is None:
-        wb = open_workbook(path, data=data)
+        wb = open_workbook(path, data=data, snapshot=True)      # read-only, one pass: no charts, no styles
     raw, cells = read_raw(wb, path.name)
     return from_data(raw, cells, source=path.name)
 
