@@ -242,9 +242,15 @@ def _is_xlerror(value) -> bool:
 
 
 def _load(path, data_only):
+    """The workbook in openpyxl's read-only mode (cells only, no charts or styles: several times faster),
+    each sheet's recorded size ignored (``reset_dimensions``), so a file that records a wrong one loses no
+    cell. Read it row by row (``iter_rows``), never cell by cell."""
     import openpyxl
 
-    return openpyxl.load_workbook(os.fspath(path), data_only=data_only)
+    wb = openpyxl.load_workbook(os.fspath(path), data_only=data_only, read_only=True)
+    for ws in wb.worksheets:
+        ws.reset_dimensions()
+    return wb
 
 
 def _cells_of_ref(ref: str) -> list[str]:
@@ -305,15 +311,19 @@ def _read_values(path, cells: Iterable[Cell]) -> dict[Cell, Any]:
     """Cached values of `cells`, read with ``data_only=True`` (never saved)."""
     wb = _load(path, data_only=True)
     try:
-        out = {}
+        wanted: dict = {}
         for sheet, addr in cells:
-            if sheet not in wb.sheetnames:
-                continue
-            c = wb[sheet][addr]
-            if c.data_type == "e" and c.value is not None:
-                out[(sheet, addr)] = EngineError(str(c.value))
-            else:
-                out[(sheet, addr)] = _plain(c.value, wb.epoch)
+            if sheet in wb.sheetnames:
+                wanted.setdefault(sheet, {})[addr] = None
+        out = {}
+        for sheet, addrs in wanted.items():
+            for row in wb[sheet].iter_rows():
+                for c in row:
+                    if c.value is None or getattr(c, "coordinate", None) not in addrs:
+                        continue
+                    addrs[c.coordinate] = (EngineError(str(c.value)) if c.data_type == "e"
+                                           else _plain(c.value, wb.epoch))
+            out.update({(sheet, addr): value for addr, value in addrs.items()})
         return out
     finally:
         wb.close()
