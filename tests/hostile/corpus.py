@@ -16,6 +16,7 @@ Groups (the issue's headings): ``resources``, ``traceback``, ``loss``,
 from __future__ import annotations
 
 import os
+import re
 import socket
 import zipfile
 from dataclasses import dataclass, field
@@ -64,8 +65,31 @@ def variant(changes: dict) -> dict:
     return d
 
 
+#: Text libyaml's emitter writes differently from PyYAML's (escaped characters outside the BMP) or cannot
+#: write at all (lone surrogates).
+_NOT_FOR_LIBYAML = re.compile("[\U00010000-\U0010FFFF\ud800-\udfff]")
+
+
+def _strings(d):
+    if isinstance(d, str):
+        yield d
+    elif isinstance(d, dict):
+        for k, v in d.items():
+            yield from _strings(k)
+            yield from _strings(v)
+    elif isinstance(d, (list, tuple)):
+        for v in d:
+            yield from _strings(v)
+
+
 def dump(d) -> str:
-    return yaml.safe_dump(d, sort_keys=False, allow_unicode=True, width=10_000)
+    """``d`` as YAML text, as PyYAML's safe_dump writes it. libyaml's emitter writes the same text about 50
+    times faster (the 50 MB cases took seconds each), so it is used unless ``d`` holds text it would write
+    otherwise (then PyYAML's own emitter)."""
+    kwargs = dict(sort_keys=False, allow_unicode=True, width=10_000)
+    if getattr(yaml, "__with_libyaml__", False) and not any(_NOT_FOR_LIBYAML.search(s) for s in _strings(d)):
+        return yaml.dump(d, Dumper=yaml.CSafeDumper, **kwargs)
+    return yaml.safe_dump(d, **kwargs)
 
 
 def write(name: str, text_or_bytes):
