@@ -84,7 +84,7 @@ def main(argv=None):
 
     t0 = time.perf_counter()
     result = dynamics.simulate_zero_to_sixty(si, motor)            # first call imports scipy.integrate
-    print(f"first simulation (imports scipy.integrate): {(time.perf_counter() - t0) * 1e3:6.1f} ms")
+    print(f"first simulation (no scipy import):       {(time.perf_counter() - t0) * 1e3:6.1f} ms")
 
     print("\nF-150 template (rear drive, 140 kW battery, template motor):")
     print(f"  0-60 mph time           {result.time_to_60:.4f} s")
@@ -103,7 +103,7 @@ def main(argv=None):
     grid = np.linspace(0.0, dynamics.SIXTY_MPH, dynamics._GRID_POINTS)
     segments = dynamics._segments(vehicle, model, dynamics.SIXTY_MPH, grid,
                                   vehicle.state(grid)["traction_limited"])
-    print(f"  smooth segments (one solve_ivp each): {len(segments)}")
+    print(f"  smooth segments (one Dormand-Prince 5(4) run each): {len(segments)}")
 
     print("\nOne F-150 simulation, in-process (goal <= 5 ms):")
     print("  simulate_zero_to_sixty  " + describe(timed(lambda: dynamics.simulate_zero_to_sixty(si, motor),

@@ -118,6 +118,25 @@ class Forked:
         return got.get("stdout"), got.get("stderr")
 
 
+def exec_cli(args):
+    """In a forked child: run ``evbook <args>`` as the ``evbook`` script does and end the process with its
+    exit code (an uncaught exception: its traceback and exit code 1, as the interpreter would). Never returns."""
+    from evbook.cli import main
+
+    sys.argv = ["evbook", *args]
+    code = 0
+    try:
+        main.main(args=list(args), prog_name="evbook")
+    except SystemExit as exc:
+        code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
+    except BaseException:       # what the interpreter would do with an uncaught exception
+        traceback.print_exc()
+        code = 1
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(code)
+
+
 def _stop_tqdm_monitor():
     """Stop the monitor thread tqdm starts for the formulas engine's progress bar (an earlier test in this
     worker may have run that engine), and keep it from starting again: then no other thread runs at the fork."""
@@ -182,22 +201,10 @@ def _child(args, slow, pipes):
         sys.stdout = open(1, "w", encoding="utf-8", errors="backslashreplace", closefd=False)
         sys.stderr = open(2, "w", encoding="utf-8", errors="backslashreplace", closefd=False)
         signal.signal(signal.SIGINT, signal.SIG_DFL)
-        from evbook.cli import main
         from evbook.io import safefile
 
         safefile.HOOK = slow_build.slow_hook(slow) if slow is not None else None
-        sys.argv = ["evbook", *args]
-        code = 0
-        try:
-            main.main(args=list(args), prog_name="evbook")
-        except SystemExit as exc:
-            code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
-        except BaseException:       # what the interpreter would do with an uncaught exception
-            traceback.print_exc()
-            code = 1
-        sys.stdout.flush()
-        sys.stderr.flush()
-        os._exit(code)
+        exec_cli(args)
     except BaseException:
         try:
             traceback.print_exc()

@@ -42,6 +42,8 @@ import traceback  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+sys.path.insert(1, str(Path(__file__).resolve().parents[1]))        # tests/: the forked child's CLI run
+import _forkrun  # noqa: E402
 import corpus  # noqa: E402
 
 MEMORY_BUDGET = 1 << 30          # address space a case may add: 1 GiB
@@ -148,20 +150,7 @@ def _child(case: corpus.Case, folder: Path, out_path: Path, err_path: Path, cpu_
         os.chdir(folder)
         if case.fault:
             _install_fault(case.fault)
-        from evbook.cli import main
-
-        sys.argv = ["evbook", *case.argv]
-        code = 0
-        try:
-            main.main(args=list(case.argv), prog_name="evbook")
-        except SystemExit as exc:
-            code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
-        except BaseException:        # what the interpreter would do with an uncaught exception
-            traceback.print_exc()
-            code = 1
-        sys.stdout.flush()
-        sys.stderr.flush()
-        os._exit(code)
+        _forkrun.exec_cli(case.argv)
     except BaseException:
         try:
             traceback.print_exc()
