@@ -15,7 +15,7 @@ import pytest
 from evbook.io import cycle_data, loader
 from evbook.model import cycles as model_cycles
 from evbook.physics import cycles as cy
-from evbook.verify.engines import cached_values, defined_names, recalculate_formulas
+from evbook.verify.engines import FormulasModel, cached_values, defined_names
 from evbook.workbook.build import build_workbook
 from vehicles import ROOT, variant, write_yaml
 
@@ -122,7 +122,8 @@ def _input_cell(path, name):
 def test_formulas_engine_agrees_and_an_edited_coefficient_moves_the_cycle_results(measured_book):
     y, x = measured_book
     cached = cached_values(x)
-    got = recalculate_formulas(x)
+    model = FormulasModel(x)                     # compiled once; calculate() leaves the model as loaded
+    got = model.calculate()
     cells = [k for k in got if k[0] == "Cycles"]
     assert len(cells) > 30
     for k in cells:
@@ -137,7 +138,7 @@ def test_formulas_engine_agrees_and_an_edited_coefficient_moves_the_cycle_result
     wb = openpyxl.load_workbook(x, data_only=True)
     typed = wb[cell[0]][cell[1]].value
     assert typed == pytest.approx(0.03257)
-    edited = recalculate_formulas(x, inputs={cell: typed * 1.5})
+    edited = model.calculate({cell: typed * 1.5})
     si2 = dict(inp.si, vehicle_road_load_c=inp.si["vehicle_road_load_c"] * 1.5)
     veh2 = cy.CycleVehicle.from_si(si2)
     names = defined_names(x)

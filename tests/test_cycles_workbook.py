@@ -19,7 +19,7 @@ from _lo import require_libreoffice
 from evbook.cli import main as cli
 from evbook.io import cycle_data
 from evbook.io.loader import load
-from evbook.verify.engines import cached_values, defined_names, recalculate_formulas, recalculate_libreoffice
+from evbook.verify.engines import cached_values, defined_names, recalculate_libreoffice
 from evbook.workbook.build import build_workbook
 from _uno import start_uno_office
 from test_cycles import readme_table, reference
@@ -106,10 +106,12 @@ def test_combined_and_range_requirement(f150_book):
     assert v["cycle_range_status"] == ("PASS" if v["cycle_udds_range"] >= required_km else "FAIL")
 
 
-def test_formulas_engine_recomputes_the_cycles_sheet(f150_book):
-    _, x = f150_book
+def test_formulas_engine_recomputes_the_cycles_sheet(built_books, f150_engine):
+    """The template's four cycles, on the session's F-150 workbook (the template as f150_book builds it) and its
+    formulas model."""
+    x = built_books["f150"][1]
     cached = cached_values(x)
-    got = recalculate_formulas(x)
+    got = f150_engine.calculate()
     cells = [c for c in got if c[0] == "Cycles"]
     assert len(cells) > 100
     for c in cells:

@@ -17,7 +17,7 @@ import openpyxl
 import pytest
 
 from _lo import require_libreoffice
-from evbook.verify.engines import FormulasModel, is_error
+from evbook.verify.engines import is_error
 
 HERE = Path(__file__).resolve().parent
 
@@ -51,8 +51,10 @@ def book(built_books):
 
 
 @pytest.fixture(scope="module")
-def formulas_model(book):
-    return FormulasModel(book[0])
+def formulas_model(f150_engine):
+    """The session's formulas model of the same workbook, ``built_books["f150"]`` (calculate() leaves it as
+    loaded, tests/test_engines.py::test_formulas_input_override)."""
+    return f150_engine
 
 
 @pytest.mark.parametrize("case, name, value, reason", CASES, ids=[c[0] for c in CASES])

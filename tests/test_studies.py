@@ -10,7 +10,7 @@ import pytest
 
 from evbook.physics import dynamics, steady as model
 from evbook.io import loader as inputs_mod
-from evbook.verify.engines import FormulasModel, defined_names
+from evbook.verify.engines import defined_names
 from evbook.errors import InputError
 from vehicles import TEMPLATE, template_data, variant
 
@@ -71,14 +71,14 @@ def test_2d_steady_sweep_is_live_and_matches_the_model(f150):
     assert ws.cell(header + 1, 3).value == pytest.approx(0.75 * mb * dse / (drag + rolling) / 1000, rel=1e-9)
 
 
-def test_steady_study_follows_an_edit(f150):
+def test_steady_study_follows_an_edit(f150, f150_engine):
     """Editing an input (the rolling resistance) moves the live study cells; the model agrees."""
     path, wv, _ = f150
     ws = wv["Studies"]
     header = _block(ws, "Study 2:") + 2
     sheet, si_cell = defined_names(path)["vehicle_rolling_resistance_coefficient"]
     row = int(si_cell.lstrip("ABCDEFGHIJKLMNOPQRSTUVWXYZ"))
-    result = FormulasModel(path).calculate({(sheet, f"C{row}"): 0.01})
+    result = f150_engine.calculate({(sheet, f"C{row}"): 0.01})      # the formulas model of this same file
     inp = inputs_mod.load(TEMPLATE)
     mass_lb, dse = ws.cell(header, 3).value, ws.cell(header + 1, 2).value
     expected = model.steady_state({**inp.si, "vehicle_rolling_resistance_coefficient": 0.01,
