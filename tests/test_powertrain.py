@@ -18,6 +18,7 @@ from evbook.physics.dynamics import simulate_zero_to_sixty, traction_limit_front
 from evbook.physics.grid import zero_to_sixty_grid
 from evbook.io.loader import load
 
+from _awd_oracle import awd_forces
 from vehicles import TEMPLATE, bare, flat_motor
 
 MPH = 0.44704
@@ -188,45 +189,12 @@ def test_normal_loads_sum_to_weight_minus_lift_and_slipping_axles_sit_at_mu_w():
 
 
 def _independent_awd(si, front, rear, v_from, v_to, dt=2e-4):
-    """RK4 over time of the AWD model, written from eqs. 17-23 without evbook.powertrain.
-
-    The axle forces solve F = min(M_f, mu W_f(F)) + min(M_r, mu W_r(F)) by
-    fixed-point iteration (a contraction with factor mu h / L), the battery
-    scales both when c_f F_f + c_r F_r exceeds its power.
-    """
-    m = si["vehicle_mass"] + si["battery_mass"]
-    m_eff = m + si.get("vehicle_rotating_mass", 0.0)
-    g, th, rho = si["environment_gravity"], si["environment_grade"], si["environment_air_density"]
-    A, cd, cl = si["vehicle_frontal_area"], si["vehicle_drag_coefficient"], si["vehicle_lift_coefficient"]
-    rr = si["vehicle_rolling_resistance_coefficient"] * m * g
-    L, h, ha = si["vehicle_wheelbase"], si["vehicle_cg_height"], si["vehicle_drag_height"]
-    b = L * (1 - si["vehicle_front_weight_fraction"])
-    mu, G, r = si["environment_road_friction_coefficient"], si["drivetrain_gear_ratio"], si["vehicle_wheel_radius"]
-    eg = si.get("drivetrain_gear_efficiency", 1.0)
-    W = m * g
-
-    def torque(motor, w):
-        if w > motor.max_speed:
-            return 0.0
-        return min(motor.peak_torque, motor.peak_power / w) if w > 0 else motor.peak_torque
+    """RK4 in time of the AWD model, written from eqs. 17-23 without evbook.powertrain: the time from
+    ``v_from`` to ``v_to`` [m/s] with the test oracle's forces (tests/_awd_oracle.py)."""
+    forces = awd_forces(si, front, rear)
 
     def accel(v):
-        w = G * v / r
-        D, LA = 0.5 * rho * v * v * cd * A, 0.5 * rho * v * v * cl * A
-        Mf, Mr = eg * G * torque(front, w) / r, eg * G * torque(rear, w) / r
-        F = 0.0
-        for _ in range(200):
-            Wr = (D * ha + (F - D - rr) * h - 0.5 * L * LA + W * b * math.cos(th)) / L
-            Wf = W * math.cos(th) - LA - Wr
-            Ff, Fr = min(Mf, mu * Wf), min(Mr, mu * Wr)
-            F_new = Ff + Fr
-            if abs(F_new - F) < 1e-12 * max(1.0, F):
-                break
-            F = F_new
-        demand = Ff * v / (eg * front.efficiency) + Fr * v / (eg * rear.efficiency)
-        if demand > si["battery_max_power"]:
-            Ff, Fr = (Ff * si["battery_max_power"] / demand, Fr * si["battery_max_power"] / demand)
-        return (Ff + Fr - W * math.sin(th) - D - rr) / m_eff
+        return forces(v)[0]
 
     t, v = 0.0, v_from
     while True:

@@ -29,6 +29,7 @@ from evbook.physics.dynamics import simulate_zero_to_sixty
 from evbook.physics.powertrain_run import zero_to_sixty
 from evbook.verify.engines import defined_names
 
+from _awd_oracle import awd_forces
 from _xlsx import charts_on_sheet
 from vehicles import ROOT, TEMPLATE, bare
 
@@ -54,45 +55,10 @@ def awd_car(**changes):
 def _rk4_awd(si, front, rear, t_samples, dt=2e-4):
     """RK4 in time of the AWD model, written from eqs. 17-23 without evbook.physics.powertrain.
 
-    Returns speeds [m/s], distances [m] and (F_f, F_r, W_f, W_r, T_f, T_r) at ``t_samples`` [s]. The axle
-    forces solve F = min(M_f, mu W_f(F)) + min(M_r, mu W_r(F)) by fixed-point iteration; the battery
-    scales both when c_f F_f + c_r F_r exceeds its power.
+    Returns speeds [m/s], distances [m] and (F_f, F_r, W_f, W_r, T_f, T_r) at ``t_samples`` [s]; the forces
+    are the test oracle's (tests/_awd_oracle.py).
     """
-    m = si["vehicle_mass"] + si["battery_mass"]
-    m_eff = m + si["vehicle_rotating_mass"]
-    g, th, rho = si["environment_gravity"], si["environment_grade"], si["environment_air_density"]
-    A, cd, cl = si["vehicle_frontal_area"], si["vehicle_drag_coefficient"], si["vehicle_lift_coefficient"]
-    rr = si["vehicle_rolling_resistance_coefficient"] * m * g
-    L, h, ha = si["vehicle_wheelbase"], si["vehicle_cg_height"], si["vehicle_drag_height"]
-    b = L * (1 - si["vehicle_front_weight_fraction"])
-    mu, G, r = si["environment_road_friction_coefficient"], si["drivetrain_gear_ratio"], si["vehicle_wheel_radius"]
-    eg = si["drivetrain_gear_efficiency"]
-    W = m * g
-
-    def torque(motor, w):
-        if w > motor.max_speed:
-            return 0.0
-        return min(motor.peak_torque, motor.peak_power / w) if w > 0 else motor.peak_torque
-
-    def forces(v):
-        w = G * v / r
-        D, LA = 0.5 * rho * v * v * cd * A, 0.5 * rho * v * v * cl * A
-        Mf, Mr = eg * G * torque(front, w) / r, eg * G * torque(rear, w) / r
-        F = 0.0
-        for _ in range(200):
-            Wr = (D * ha + (F - D - rr) * h - 0.5 * L * LA + W * b * math.cos(th)) / L
-            Wf = W * math.cos(th) - LA - Wr
-            Ff, Fr = min(Mf, mu * Wf), min(Mr, mu * Wr)
-            if abs(Ff + Fr - F) < 1e-12 * max(1.0, F):
-                break
-            F = Ff + Fr
-        demand = Ff * v / (eg * front.efficiency) + Fr * v / (eg * rear.efficiency)
-        if demand > si["battery_max_power"]:
-            Ff, Fr = Ff * si["battery_max_power"] / demand, Fr * si["battery_max_power"] / demand
-        F = Ff + Fr
-        Wr = (D * ha + (F - D - rr) * h - 0.5 * L * LA + W * b * math.cos(th)) / L
-        Wf = W * math.cos(th) - LA - Wr
-        return (F - W * math.sin(th) - D - rr) / m_eff, (Ff, Fr, Wf, Wr, Ff * r / (eg * G), Fr * r / (eg * G))
+    forces = awd_forces(si, front, rear)
 
     def rhs(y):
         return np.array([y[1], forces(y[1])[0]])          # x' = V, V' = a(V)
