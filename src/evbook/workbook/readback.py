@@ -164,13 +164,15 @@ class Snapshot:
             if not ro_wb.data_only:
                 try:
                     parser_class = _both_parser()
-                    ro_wb._archive, ro_wb._date_formats, ro_wb._timedelta_formats   # noqa: B018
-                except (ImportError, AttributeError):      # another openpyxl: read as openpyxl does
+                except ImportError:                        # another openpyxl: read as openpyxl does
                     parser_class = None
             for ws in ro_wb.worksheets:
                 if parser_class is not None:
-                    cells, max_row, max_col = _read_sheet_once(ro_wb, ws, parser_class)
-                else:
+                    try:
+                        cells, max_row, max_col = _read_sheet_once(ro_wb, ws, parser_class)
+                    except AttributeError:                 # another openpyxl's internals: read as it does
+                        parser_class = None
+                if parser_class is None:
                     cells, max_row, max_col = {}, 0, 0
                     for row in ws.iter_rows():
                         for c in row:
