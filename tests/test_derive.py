@@ -85,7 +85,7 @@ def hand_available_force(si, motor, v, theta):
 # =============================================================================
 def test_min_battery_power_meets_target(f150):
     si, motor = f150
-    req = derive.zero_to_sixty_required_battery_power(si, motor)
+    req = derive.required_battery_power(si, motor)
     assert req.feasible
     t = t60(dict(si, battery_max_power=req.value), motor)
     assert abs(t - si["requirements_zero_to_sixty"]) < TIME_TOL
@@ -93,7 +93,7 @@ def test_min_battery_power_meets_target(f150):
 
 def test_one_percent_less_battery_power_misses_target(f150):
     si, motor = f150
-    req = derive.zero_to_sixty_required_battery_power(si, motor)
+    req = derive.required_battery_power(si, motor)
     t = t60(dict(si, battery_max_power=0.99 * req.value), motor)
     assert t > si["requirements_zero_to_sixty"] + TIME_TOL
 
@@ -102,7 +102,7 @@ def test_min_battery_power_is_below_the_candidate_that_meets(f150):
     # the F-150 candidate (140 kW) meets 10 s (8.56 s), so the minimum is lower
     si, motor = f150
     assert t60(si, motor) < si["requirements_zero_to_sixty"]
-    assert derive.zero_to_sixty_required_battery_power(si, motor).value < si["battery_max_power"]
+    assert derive.required_battery_power(si, motor).value < si["battery_max_power"]
 
 
 def test_battery_power_for_a_failing_candidate(f150):
@@ -110,22 +110,22 @@ def test_battery_power_for_a_failing_candidate(f150):
     si, motor = f150
     si = dict(si, battery_max_power=90e3)
     assert t60(si, motor) > si["requirements_zero_to_sixty"]
-    req = derive.zero_to_sixty_required_battery_power(si, motor)
+    req = derive.required_battery_power(si, motor)
     assert abs(t60(dict(si, battery_max_power=req.value), motor) - 10.0) < TIME_TOL
 
 
 def test_more_mass_needs_more_battery_power(f150):
     si, motor = f150
-    light = derive.zero_to_sixty_required_battery_power(si, motor).value
-    heavy = derive.zero_to_sixty_required_battery_power(dict(si, battery_mass=si["battery_mass"] + 200.0),
+    light = derive.required_battery_power(si, motor).value
+    heavy = derive.required_battery_power(dict(si, battery_mass=si["battery_mass"] + 200.0),
                                                         motor).value
     assert heavy > light
 
 
 def test_shorter_target_needs_more_battery_power(f150):
     si, motor = f150
-    p10 = derive.zero_to_sixty_required_battery_power(si, motor).value
-    p9 = derive.zero_to_sixty_required_battery_power(dict(si, requirements_zero_to_sixty=9.0), motor).value
+    p10 = derive.required_battery_power(si, motor).value
+    p9 = derive.required_battery_power(dict(si, requirements_zero_to_sixty=9.0), motor).value
     assert p9 > p10
 
 
@@ -134,14 +134,14 @@ def test_shorter_target_needs_more_battery_power(f150):
 # =============================================================================
 def test_min_torque_scale_meets_target(f150):
     si, motor = f150
-    req = derive.zero_to_sixty_required_torque_scale(si, motor)
+    req = derive.required_torque_scale(si, motor)
     assert req.feasible
     assert abs(t60(si, scale_torque(motor, req.value)) - si["requirements_zero_to_sixty"]) < TIME_TOL
 
 
 def test_one_percent_less_torque_misses_target(f150):
     si, motor = f150
-    req = derive.zero_to_sixty_required_torque_scale(si, motor)
+    req = derive.required_torque_scale(si, motor)
     assert t60(si, scale_torque(motor, 0.99 * req.value)) > si["requirements_zero_to_sixty"] + TIME_TOL
 
 
@@ -150,7 +150,7 @@ def test_torque_scale_above_one_for_a_weak_motor(f150):
     si, motor = f150
     weak = scale_torque(motor, 0.5)
     assert t60(si, weak) > 10.0
-    req = derive.zero_to_sixty_required_torque_scale(si, weak)
+    req = derive.required_torque_scale(si, weak)
     assert req.value > 1.0
     assert abs(t60(si, scale_torque(weak, req.value)) - 10.0) < TIME_TOL
 
@@ -161,7 +161,7 @@ def test_torque_scale_above_one_for_a_weak_motor(f150):
 def test_traction_limited_battery_power_infeasible_in_words(f150):
     si, motor = f150
     slippery = dict(si, environment_road_friction_coefficient=0.2)
-    req = derive.zero_to_sixty_required_battery_power(slippery, motor)
+    req = derive.required_battery_power(slippery, motor)
     assert not req.feasible
     assert math.isnan(req.value)
     assert "infeasible" in req.text and "traction" in req.text
@@ -173,7 +173,7 @@ def test_traction_limited_battery_power_infeasible_in_words(f150):
 def test_traction_limited_torque_scale_infeasible_in_words(f150):
     si, motor = f150
     slippery = dict(si, environment_road_friction_coefficient=0.2)
-    req = derive.zero_to_sixty_required_torque_scale(slippery, motor)
+    req = derive.required_torque_scale(slippery, motor)
     assert not req.feasible
     assert "infeasible" in req.text and "traction" in req.text
     huge = t60(slippery, scale_torque(motor, 1e3))
@@ -196,8 +196,8 @@ def test_traction_limited_best_time_closed_form(f150):
     b = L * (1 - si["vehicle_front_weight_fraction"])
     F = mu * (W * b - Rx * h) / (L - mu * h)
     expected = m * V60 / (F - Rx)
-    for req in (derive.zero_to_sixty_required_battery_power(si, motor),
-                derive.zero_to_sixty_required_torque_scale(si, motor)):
+    for req in (derive.required_battery_power(si, motor),
+                derive.required_torque_scale(si, motor)):
         assert not req.feasible
         assert_allclose(req.best_time, expected, atol=TIME_TOL)
 
@@ -206,7 +206,7 @@ def test_motor_limited_battery_power_infeasible_in_words(f150):
     # 5 s is out of reach of this motor's torque curve at any battery power
     si, motor = f150
     si = dict(si, requirements_zero_to_sixty=5.0)
-    req = derive.zero_to_sixty_required_battery_power(si, motor)
+    req = derive.required_battery_power(si, motor)
     assert not req.feasible
     assert "infeasible" in req.text and "torque curve" in req.text
     assert abs(req.best_time - t60(dict(si, battery_max_power=1e12), motor)) < TIME_TOL

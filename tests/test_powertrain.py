@@ -378,7 +378,8 @@ def test_derive_honours_gear_efficiency_and_limiter(f150):
     si, motor = f150
     plain = derive.tractive_forces(si, motor, 10.0, 0.0)
     lossy = derive.tractive_forces(dict(si, drivetrain_gear_efficiency=0.9), motor, 10.0, 0.0)
-    assert lossy["power_limited_force"] == pytest.approx(0.9 * plain["power_limited_force"], rel=1e-15)
+    # the F-150 drives its rear axle: eq. 21 with the gear loss, F = eta_g G T / r
+    assert lossy["rear_motor_force"] == pytest.approx(0.9 * plain["rear_motor_force"], rel=1e-15)
     free = derive.top_speed(si, motor)
     assert free.limited_by != "speed limiter"
     capped = derive.top_speed(dict(si, vehicle_top_speed_limit=0.5 * free.speed), motor)

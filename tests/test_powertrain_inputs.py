@@ -89,7 +89,13 @@ def test_templates_build_and_read_back(tmp_path, name):
         stem = t.name[: -len("_time")]
         assert f"{stem}_required_battery_power" in wb.defined_names
         assert f"{stem}_required_torque_scale" in wb.defined_names
-    assert "powertrain_top_speed" in wb.defined_names and "powertrain_spec" in wb.defined_names
+    # every powertrain gets the derived requirements under the paper vehicle's names
+    for name in ("top_speed", "gear_ratio_min", "gear_ratio_max", "max_grade_at_speed", "max_start_grade",
+                 "zero_to_sixty_required_battery_power", "zero_to_sixty_required_torque_scale",
+                 "rated_motor_torque"):
+        assert name in wb.defined_names, name
+    assert "powertrain_top_speed" not in wb.defined_names and "powertrain_gear_ratio_max" not in wb.defined_names
+    assert "powertrain_spec" in wb.defined_names
     assert "Dynamic" in wb.sheetnames and "Trace" in wb.sheetnames       # from evbook.physics.powertrain_run
     assert "zero_to_sixty_time" in wb.defined_names
     res = runner.invoke(main, ["check", str(out)])
@@ -105,7 +111,7 @@ def test_limiter_sets_top_speed_in_the_workbook(tmp_path):
     out = tmp_path / "van.xlsx"
     assert CliRunner().invoke(main, ["build", str(TEMPLATES["env200_van"]), "-o", str(out)]).exit_code == 0
     wb = openpyxl.load_workbook(out)
-    dest = list(wb.defined_names["powertrain_top_speed"].destinations)[0]
+    dest = list(wb.defined_names["top_speed"].destinations)[0]
     assert wb[dest[0]][dest[1].replace("$", "")].value == pytest.approx(123.0, rel=1e-12)
 
 

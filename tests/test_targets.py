@@ -1,4 +1,4 @@
-"""Acceleration targets (issue 12): names, closed forms, derived battery power and torque scale."""
+"""Acceleration targets: names, closed forms, derived battery power and torque scale (evbook.physics.derive)."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from evbook.physics import powertrain as pt
-from evbook.physics import targets
+from evbook.physics import derive
 from evbook.io.powertrain_inputs import AccelerationTarget, load_targets, speed_token
 
 from test_powertrain import FRONT, REAR, awd_car
@@ -49,13 +49,13 @@ def test_required_battery_power_meets_the_target_within_a_millisecond():
     P = pt.Powertrain(front=FRONT, rear=REAR)
     for target in (AccelerationTarget(0.0, 26.8224, 4.6, "0 mph", "60 mph"),
                    AccelerationTarget(50 * MPH, 70 * MPH, 2.2, "50 mph", "70 mph")):
-        power, _ = targets.required_battery_power(si, P, target)
+        power = derive.required_battery_power(si, P, target).value
         assert math.isfinite(power)
         t = pt.acceleration_runs(dict(si, battery_max_power=power), P, target.v_from, target.v_to).time
         assert t <= target.within and target.within - t < 1e-3
         assert pt.acceleration_runs(dict(si, battery_max_power=power * 0.99), P, target.v_from,
                                     target.v_to).time > target.within
-        scale, _ = targets.required_torque_scale(si, P, target)
+        scale = derive.required_torque_scale(si, P, target).value
         t = pt.acceleration_runs(si, P, target.v_from, target.v_to, motor_torque_scale=scale).time
         assert t <= target.within and target.within - t < 1e-3
 
@@ -71,7 +71,7 @@ def test_required_power_closed_form():
     m = si["vehicle_mass"] + si["battery_mass"]
     v1, v2, within = 10.0, 30.0, 8.0
     expected = m * (v2**2 - v1**2) / (2 * within * 0.9)
-    power, _ = targets.required_battery_power(si, P, AccelerationTarget(v1, v2, within, "10 m/s", "30 m/s"))
+    power = derive.required_battery_power(si, P, AccelerationTarget(v1, v2, within, "10 m/s", "30 m/s")).value
     assert power == pytest.approx(expected, rel=2e-5)
 
 
@@ -79,18 +79,19 @@ def test_unreachable_target_says_why():
     si = awd_car(environment_road_friction_coefficient=0.5)
     P = pt.Powertrain(front=FRONT, rear=REAR)
     target = AccelerationTarget(0.0, 26.8224, 2.0, "0 mph", "60 mph")   # mu g = 4.9 m/s^2: >= 5.5 s
-    power, words = targets.required_battery_power(si, P, target)
-    assert math.isnan(power) and "not reachable" in words
-    (res,) = targets.evaluate(si, P, [target])
+    req = derive.required_battery_power(si, P, target)
+    assert math.isnan(req.value) and req.text.startswith("infeasible: even with unlimited battery power")
+    assert "traction" in req.text and req.best_time > 5.4
+    res = derive.target_result(si, P, target)
     assert not res.passed and res.time > 5.4
 
 
 def test_top_speed_limiter_and_gear_window():
     si = awd_car(vehicle_top_speed_limit=50.0)
     P = pt.Powertrain(front=FRONT, rear=REAR)
-    v, words = targets.top_speed(si, P)
-    assert v == 50.0 and "limiter" in words
+    top = derive.top_speed(si, P)
+    assert top.speed == 50.0 and top.limited_by == "speed limiter"
     si = awd_car(requirements_cruise_speed=40.0)
-    assert targets.gear_ratio_max(si, P) == pytest.approx(18000 * math.pi / 30 * 0.334 / 40.0, rel=1e-15)
-    v, words = targets.top_speed(awd_car(), P)
-    assert "road load" in words or "speed limit" in words
+    assert derive.gear_ratio_speed_limit(si, P) == pytest.approx(18000 * math.pi / 30 * 0.334 / 40.0, rel=1e-15)
+    top = derive.top_speed(awd_car(), P)
+    assert top.limited_by in ("road load", "motor speed limit")

@@ -9,6 +9,7 @@ from ..io.limits import check_study_budget
 from ..physics import steady
 from ..physics.derive import derive_requirements
 from .acceleration import compute as compute_acceleration
+from .acceleration import powertrain_of
 from .cycles import compute as compute_cycles
 from .dynamic import compute as compute_dynamic
 from .dynamic import compute_powertrain as compute_powertrain_dynamic
@@ -24,9 +25,9 @@ class Models:
 
     results: dict                 # steady state (physics.steady.steady_state)
     dynamic: object = None        # model.dynamic.DynamicResults, with any motor
-    derived: object = None        # physics.derive.DerivedRequirements, with a motor
+    derived: object = None        # physics.derive.DerivedRequirements, with any motor
     studies: object = None        # model.studies.StudyResults, with studies
-    acceleration: object = None   # model.acceleration.AccelerationResults, with issue-12 inputs
+    acceleration: object = None   # model.acceleration.AccelerationResults, with datasheet motors, motors per axle or acceleration targets
     estimate: object = None       # model.studies.StudyEstimate, made before the studies ran
     cycles: object = None         # model.cycles.CycleResults, with a cycles: list
 
@@ -54,12 +55,13 @@ def compute_models(inp, progress=None, no_limit=False) -> Models:
             models.dynamic = compute_dynamic(inp)
         except ValueError as exc:      # contradictory inputs the loader cannot see alone
             raise InputError("vehicle", str(exc), source=inp.source) from None
-        models.derived = derive_requirements(inp.si, inp.motor)
-    elif inp.motors:                   # a datasheet motor or a motor per axle (issue 12): no derived window
+    elif inp.motors:                   # a datasheet motor or a motor per axle
         try:
             models.dynamic = compute_powertrain_dynamic(inp)
         except ValueError as exc:
             raise InputError("vehicle", str(exc), source=inp.source) from None
+    if inp.motors:                     # every powertrain: one derived-requirement model over its motors
+        models.derived = derive_requirements(inp.si, powertrain_of(inp))
     if inp.uses_powertrain:
         try:
             models.acceleration = compute_acceleration(inp)

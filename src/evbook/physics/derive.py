@@ -1,19 +1,24 @@
-"""Component requirements derived from vehicle requirements (paper Secs. II-III).
+"""Component requirements derived from vehicle requirements (paper Secs. II-III), for every powertrain.
 
 The paper's point is to translate vehicle-level requirements (a 0-60 mph
 time, a maximum cruise speed) into requirements on the components: motor
 power and torque, battery power and current, gear reduction. The forward
 models answer "does this candidate meet the requirement?"
-(:func:`evbook.physics.steady.steady_state`, :func:`evbook.physics.dynamics.simulate_zero_to_sixty`);
-this module inverts them:
+(:func:`evbook.physics.steady.steady_state`,
+:func:`evbook.physics.powertrain.acceleration_runs`); this module inverts them,
+over one vehicle model: a :class:`~evbook.physics.powertrain.Powertrain` of
+one or two driven axles, each motor given by its table or its datasheet (the
+paper's rear- or front-drive table motor is the one-axle case):
 
-* the smallest battery power, and the smallest scale on the motor's torque
-  curve, that meet the 0-60 mph target (root finding on the dynamic model,
-  eqs. 17-23), or, when none can, the best time reachable and why;
-* the window of gear ratios that meets the 0-60 target while keeping the motor
-  within its speed limit at the maximum cruise speed;
+* for every acceleration target (the 0-60 mph requirement and each of
+  ``requirements.acceleration``): the simulated time, and the smallest battery
+  power and the smallest factor on every motor's torque that meet it (root
+  finding on the dynamic model, eqs. 17-23), or, when none can, the best time
+  reachable and why;
+* the window of gear ratios that meets the 0-60 target while keeping the
+  motors within their speed limit at the maximum cruise speed;
 * the full-throttle top speed, where the available tractive force meets the
-  road load (eqs. 1-4, 21-23);
+  road load (eqs. 1-4, 21-23), or the motors' speed limit or the limiter;
 * gradeability: the steepest grade held at a speed and the steepest grade the
   vehicle can start on from rest;
 * the rated (continuous, from the cruise speed, eq. 4) and peak (from the
@@ -23,9 +28,11 @@ this module inverts them:
 
 SI units inside (W, N*m, rad/s, m/s, rad); the only exceptions are grades,
 which are also given as slopes in percent (100 tan(theta)) because that is
-how road grades are specified. Roots are found with Brent's method
-(:func:`evbook.physics.solvers.brentq`); scipy's bounded minimiser is imported
-inside the one function that needs it.
+how road grades are specified. Every force comes from
+:func:`evbook.physics.powertrain.state` and every run from
+:func:`evbook.physics.powertrain.acceleration_runs` (vectorised: the samples
+of a search run together); roots are found with Brent's method
+(:func:`evbook.physics.solvers.brentq`).
 
 Reference: "Requirement Development for Electrical Vehicles Using Simulation
 Tools" (the paper in ``shared/seed``); T. D. Gillespie, *Fundamentals of
@@ -40,38 +47,31 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .dynamics import (
-    MAX_TIME,
-    SIXTY_MPH,
-    ZeroToSixtyResult,
-    available_motor_torque,
-    cg_to_front_axle,
-    motor_efficiency,
-    motor_max_torque,
-    motor_speed,
-    power_limited_force,
-    simulate_zero_to_sixty,
-    traction_limit_front,
-    traction_limit_rear,
-    tractive_force,
-)
-from .energy import total_mass
+from ..io.powertrain_inputs import AccelerationTarget, zero_to_sixty_target
 from . import coastdown, solvers
-from .roadload import aerodynamic_lift
+from . import powertrain as pt
+from .energy import total_mass
+from .powertrain_run import PowertrainRun, zero_to_sixty
 from .steady import steady_state
 
-#: Relative tolerance of the derived 0-60 values (battery power, torque
-#: scale, gear-ratio edges): the root finders work on the logarithm of the
-#: value with this absolute tolerance, i.e. 1e-5 relative (the brief asks for
-#: 0.1 % or better). Near the root dt/dln(x) is of order 1 s for the F-150,
-#: so the 0-60 time at the derived value is within ~1e-5 s of the target,
-#: two orders below the 1 ms the tests ask for.
+#: 60 mph [m/s] (exact).
+SIXTY_MPH = 26.8224
+
+#: Horizon of a reported run [s] (as the paper's 0-60 integration).
+MAX_TIME = 120.0
+
+#: Relative tolerance of the derived values (battery power, torque scale,
+#: gear-ratio edges): the root finders work on the logarithm of the value with
+#: this absolute tolerance, i.e. 1e-5 relative (the brief asks for 0.1 % or
+#: better). Near the root dt/dln(x) is of order 1 s for the F-150, so the time
+#: at the derived value is within ~1e-5 s of the target, two orders below the
+#: 1 ms the tests ask for.
 XTOL = 1e-5
 
 #: Factor above the computed saturation value (battery power or torque scale
-#: beyond which the 0-60 time no longer changes): the saturation is the
-#: maximum over a speed grid, and the margin covers what the grid misses
-#: between its points. Harmless: the time is constant beyond saturation.
+#: beyond which the time no longer changes): the saturation is the maximum
+#: over a speed grid, and the margin covers what the grid misses between its
+#: points. Harmless: the time is constant beyond saturation.
 SATURATION_MARGIN = 1.05
 
 #: Points of the speed grids used for saturation values and the top speed.
@@ -82,8 +82,43 @@ GEAR_SAMPLES = 12
 
 
 # ---------------------------------------------------------------------------
-# Small helpers
+# The vehicle model: one powertrain, forces at a speed and grade
 # ---------------------------------------------------------------------------
+def powertrain_of(si, motor) -> pt.Powertrain:
+    """The :class:`~evbook.physics.powertrain.Powertrain` of ``motor``.
+
+    ``motor`` is a Powertrain already, or one motor (a table
+    :class:`evbook.io.inputs.MotorCurve`, a datasheet, or their physics forms)
+    on ``si["vehicle_driven_axle"]``.
+    """
+    if isinstance(motor, pt.Powertrain):
+        return pt.Powertrain(front=pt.as_motor(motor.front), rear=pt.as_motor(motor.rear))
+    return pt.Powertrain.single(si["vehicle_driven_axle"], motor)
+
+
+def _motors(powertrain):
+    return [m for m in (powertrain.front, powertrain.rear) if m is not None]
+
+
+def _max_motor_speed(powertrain) -> float:
+    """The fastest motor's speed limit omega_max [rad/s]."""
+    return max(float(np.max(m.top_speed)) for m in _motors(powertrain))
+
+
+def _peak_torque(powertrain) -> float:
+    """Sum over the motors of each one's largest full-load torque [N*m] (on its kinks and at rest)."""
+    total = 0.0
+    for m in _motors(powertrain):
+        w = np.r_[0.0, np.ravel(m.kink_speeds())]
+        total += float(np.max(m.max_torque(w)))
+    return total
+
+
+def _max_efficiency(powertrain) -> float:
+    """The largest efficiency of any motor [-] (on its kinks and at rest)."""
+    return max(float(np.max(m.efficiency_at(np.r_[0.0, np.ravel(m.kink_speeds())]))) for m in _motors(powertrain))
+
+
 def slope_percent(grade):
     """Road slope in percent from the incline angle.
 
@@ -100,39 +135,18 @@ def slope_percent(grade):
 
 
 def scaled_motor(motor, torque_scale):
-    """The motor with its torque column multiplied by ``torque_scale``.
-
-    Parameters
-    ----------
-    motor : evbook.io.inputs.MotorCurve
-        Full-load curve.
-    torque_scale : float
-        Factor on every torque of the table [-].
-
-    Returns
-    -------
-    evbook.io.inputs.MotorCurve
-        Same speeds, efficiencies and units; torques times ``torque_scale``.
-    """
+    """A motor table (:class:`evbook.io.inputs.MotorCurve`) with its torque column times ``torque_scale``."""
     rows = tuple((w, t * torque_scale, e) for w, t, e in motor.rows)
     return dataclasses.replace(motor, rows=rows)
 
 
 def motor_speed_limit_vehicle_speed(si, motor):
-    """Vehicle speed at which the motor reaches its last table speed.
+    """Vehicle speed at which the fastest motor reaches its speed limit, V_lim = omega_max r / G [m/s].
 
-    Parameters
-    ----------
-    si : dict
-        SI inputs; uses ``drivetrain_gear_ratio`` [-], ``vehicle_wheel_radius`` [m].
-    motor : evbook.io.inputs.MotorCurve
-        Full-load curve; its last speed omega_max [rad/s] is the speed limit.
-
-    Returns
-    -------
-    V_lim = omega_max r / G [m/s].
+    ``motor``: one motor or a Powertrain (see :func:`powertrain_of`); uses
+    ``drivetrain_gear_ratio`` [-] and ``vehicle_wheel_radius`` [m].
     """
-    return motor.max_speed * si["vehicle_wheel_radius"] / si["drivetrain_gear_ratio"]
+    return _max_motor_speed(powertrain_of(si, motor)) * si["vehicle_wheel_radius"] / si["drivetrain_gear_ratio"]
 
 
 def _mass(si):
@@ -167,92 +181,67 @@ def road_load_force(si, speed, grade):
     return coastdown.steady_road_load(si, speed, _mass(si), grade)                        # eqs. 1-3
 
 
-def tractive_forces(si, motor, speed, grade):
-    """The pieces of the full-throttle tractive force at a speed and grade.
+def tractive_forces(si, motor, speed, grade, **overrides):
+    """Every force of the full-throttle model at a speed and grade (eqs. 1-3, 17-23).
 
     Parameters
     ----------
     si : dict
-        SI inputs, as for :func:`evbook.physics.dynamics.simulate_zero_to_sixty`
-        (the grade is taken from ``grade``, not ``environment_grade``).
-    motor : evbook.io.inputs.MotorCurve
-        Full-load curve.
+        SI inputs (the grade is taken from ``grade``, not ``environment_grade``).
+    motor : one motor or a Powertrain (see :func:`powertrain_of`).
     speed : float or array
         V [m/s], >= 0.
-    grade : float or array
+    grade : float
         theta [rad], positive uphill.
+    **overrides
+        Other inputs replaced (SI), as for :func:`evbook.physics.powertrain.parameters`.
 
     Returns
     -------
     dict of arrays
-        ``table_force`` G T_max(omega) / r and ``power_limited_force``
-        G min(T_max, P_b,max eff / omega) / r (eq. 21) [N]; ``traction_limit``
-        F_xmax (eq. 23 or its front analogue, at ``grade``) [N];
-        ``tractive_force`` the smaller of the two [N]; ``motor_speed`` omega
-        [rad/s]; ``motor_efficiency`` [-].
+        :func:`evbook.physics.powertrain.state` (``tractive_force`` [N],
+        ``capped``, ``traction_limited``, ``motor_speed`` [rad/s], ...) plus
+        ``net_force`` = (m + m_rot) a = F_x - D_A - R_x - W sin(theta) [N] and
+        ``beyond_motor_speed`` (every motor is past its speed limit).
 
     Notes
     -----
-    Eq. 23 holds at any acceleration and grade (the grade and inertia terms of
-    eq. 20 cancel against eq. 17, see :func:`evbook.physics.dynamics.traction_limit_rear`),
-    so it is also the limit in steady state. The torque is zero beyond the
-    motor's last table speed.
+    The traction limit (eq. 23, its front analogue, or the all-wheel-drive
+    rule of :func:`evbook.physics.powertrain.axle_forces`) holds at any
+    acceleration and grade, so it is also the limit in steady state.
     """
-    mass = _mass(si)
-    g = si["environment_gravity"]
-    gear, radius = si["drivetrain_gear_ratio"], si["vehicle_wheel_radius"]
-    omega = motor_speed(np.asarray(speed, dtype=float), gear, radius)
-    table = motor_max_torque(omega, motor.speed, motor.torque)
-    torque = available_motor_torque(omega, motor.speed, motor.torque, motor.efficiency, si["battery_max_power"])
-    rho, area = si["environment_air_density"], si["vehicle_frontal_area"]
-    drag = coastdown.speed_dependent_force(si, speed)                                   # eq. 2 (D_A)
-    lift = aerodynamic_lift(rho, speed, si["vehicle_lift_coefficient"], area)
-    wheelbase = si["vehicle_wheelbase"]
-    limit_fn = traction_limit_rear if si["vehicle_driven_axle"] == "rear" else traction_limit_front
-    limit = limit_fn(si["environment_road_friction_coefficient"], mass, g, grade, drag, lift,
-                     coastdown.rolling_resistance(si, mass),
-                     wheelbase, cg_to_front_axle(wheelbase, si["vehicle_front_weight_fraction"]),
-                     si["vehicle_cg_height"], si["vehicle_drag_height"])
-    eta_g = si.get("drivetrain_gear_efficiency", 1.0)           # optional (issue 12): F = eta_g G T / r
-    force_power = power_limited_force(torque, gear, radius) * eta_g
-    return dict(table_force=power_limited_force(table, gear, radius) * eta_g, power_limited_force=force_power,
-                traction_limit=limit, tractive_force=tractive_force(force_power, limit), motor_speed=omega,
-                motor_efficiency=motor_efficiency(omega, motor.speed, motor.efficiency))
+    powertrain = powertrain_of(si, motor)
+    p, _ = pt.parameters(si, environment_grade=grade, **overrides)
+    speed = np.asarray(speed, dtype=float)
+    out = pt.state(p, powertrain, speed)
+    out["net_force"] = out["acceleration"] * (p["mass"] + p["rotating_mass"])
+    omega = out["motor_speed"]
+    out["beyond_motor_speed"] = np.all([omega > m.top_speed for m in _motors(powertrain)], axis=0)
+    return out
 
 
 def available_tractive_force(si, motor, speed, grade):
-    """Full-throttle tractive force at a speed and grade (paper eqs. 21-23).
-
-    Parameters
-    ----------
-    si, motor, speed, grade
-        As for :func:`tractive_forces`.
-
-    Returns
-    -------
-    F_x = min(G T / r, F_xmax) [N], with T the motor's table torque capped by
-    the battery power limit (zero beyond the motor's speed limit).
-    """
+    """Full-throttle tractive force F_x at a speed and grade (eqs. 21-23) [N]."""
     return tractive_forces(si, motor, speed, grade)["tractive_force"]
 
 
-def _limited_by(forces, motor=None):
-    """Words for what sets the tractive force (scalar ``tractive_forces`` output)."""
-    if motor is not None and float(forces["motor_speed"]) > motor.max_speed:
+def _limited_by(forces) -> str:
+    """Words for what sets the tractive force (scalar :func:`tractive_forces` output)."""
+    if bool(np.all(forces["beyond_motor_speed"])):
         return "motor speed limit"
-    if float(forces["traction_limit"]) < float(forces["power_limited_force"]):
+    if bool(np.all(forces["traction_limited"])):
         return "traction"
-    if float(forces["power_limited_force"]) < float(forces["table_force"]):
+    if bool(np.all(forces["capped"])):
         return "battery power"
     return "motor torque"
 
 
 # ---------------------------------------------------------------------------
-# 0-60 mph: minimum battery power and torque scale
+# Acceleration targets: the smallest battery power and torque scale
 # ---------------------------------------------------------------------------
 @dataclass(frozen=True)
-class ZeroToSixtyRequirement:
-    """Smallest value of one design variable that meets the 0-60 mph target.
+class TargetRequirement:
+    """Smallest value of one design variable that meets an acceleration target.
 
     Attributes
     ----------
@@ -261,27 +250,24 @@ class ZeroToSixtyRequirement:
     unit : str
         Unit of ``value`` and ``saturation`` (``"W"`` or ``"-"``).
     target : float
-        The 0-60 mph requirement t_60 [s].
+        The target time [s].
     feasible : bool
         Whether some value meets the target.
     value : float
         The smallest value meeting it (within :data:`XTOL` relative); nan
         when infeasible.
     time : float
-        0-60 time at ``value`` [s] (the target within ~1e-5 s); nan when
-        infeasible.
+        Time at ``value`` [s] (the target within ~1e-5 s); nan when infeasible.
     best_time : float
-        0-60 time with the variable so large that it no longer limits (only
-        the traction, the motor's speed limit and the other variable hold)
-        [s]; nan when 60 mph cannot be reached at all.
+        Time with the variable so large that it no longer limits (only the
+        traction, the motors' speed limit and the other variable hold) [s];
+        nan when the target speed cannot be reached at all.
     saturation : float
-        A value at and above which the 0-60 time no longer changes.
+        A value at and above which the time no longer changes.
     text : str
         The outcome in words (the workbook shows it).
     evaluations : int
-        Number of 0-60 simulations run.
-    run : ZeroToSixtyResult or None
-        The run at ``value`` (feasible) or at ``saturation`` (infeasible).
+        Number of runs simulated.
     """
 
     quantity: str
@@ -294,53 +280,62 @@ class ZeroToSixtyRequirement:
     saturation: float
     text: str
     evaluations: int
-    run: ZeroToSixtyResult | None = field(default=None, repr=False, compare=False)
+
+
+@dataclass(frozen=True)
+class _Run:
+    """One full-throttle run's outcome (a row of :class:`evbook.physics.powertrain.AccelerationRuns`)."""
+
+    time: float
+    status: int
+    traction_limited_share: float
+
+    @property
+    def reached(self) -> bool:
+        return self.status == pt.REACHED
+
+    @property
+    def reason(self) -> str:
+        return pt.STATUS_TEXT[self.status]
 
 
 class _Runs:
-    """0-60 runs of one family of candidates, x -> (si, motor), cached by ln x.
+    """Runs of one target over one design variable x (an input of ``si`` by name), cached by u = ln x.
 
-    The root finders work on u = ln x; the cache keys are the floats they
-    pass, so a bracket end that was already simulated costs nothing.
+    The root finders work on u; a set of u is simulated in one vectorised call.
     """
 
-    def __init__(self, make, target):
-        self.make = make
-        self.target = target
-        # Runs slower than this are cut short: only their sign matters.
-        self.max_time = max(2.0 * target, target + 5.0)
-        self.full_time = max(MAX_TIME, 2.0 * target)
+    def __init__(self, si, powertrain, target, key):
+        self.si, self.powertrain, self.target, self.key = si, powertrain, target, key
+        self.within = target.within
+        # runs slower than this count as this slow: only their side of the target matters
+        self.max_time = max(2.0 * self.within, self.within + 5.0)
         self.cache: dict = {}
-        self.count = 0                                   # simulations run
+        self.count = 0                                   # runs simulated
 
-    def run(self, u, full=False):
-        """The run at x = exp(u); ``full``: with the full horizon, for a time
-        that is reported (not only compared with the target)."""
-        cached = self.cache.get(u)
-        if cached is None or (full and not cached.reached and cached.end_time < self.full_time):
-            si, motor = self.make(math.exp(u))
-            self.cache[u] = simulate_zero_to_sixty(si, motor,
-                                                   max_time=self.full_time if full else self.max_time)
-            self.count += 1
-        return self.cache[u]
+    def runs(self, us):
+        new = sorted({float(u) for u in us} - self.cache.keys())
+        if new:
+            r = pt.acceleration_runs(self.si, self.powertrain, self.target.v_from, self.target.v_to,
+                                     max_time=max(MAX_TIME, 2.0 * self.within),
+                                     **{self.key: np.exp(np.asarray(new))})
+            for i, u in enumerate(new):
+                self.cache[u] = _Run(float(r.time[i]), int(r.status[i]), float(r.traction_limited_share[i]))
+            self.count += len(new)
+        return [self.cache[float(u)] for u in us]
+
+    def run(self, u):
+        return self.runs([u])[0]
 
     def time(self, u):
-        """0-60 time [s], capped at the horizon (= horizon when not reached).
-
-        The capped time is continuous in the variable (t rises to the horizon
-        continuously as the variable falls towards the value that just stalls
-        below 60 mph), so brentq sees a continuous function.
-        """
+        """Time [s], capped at the horizon (= horizon when not reached): continuous in the variable
+        (the time rises to the horizon continuously as the variable falls towards the value that just
+        stalls below the target speed), so brentq sees a continuous function."""
         r = self.run(u)
-        return min(r.time_to_60, self.max_time) if r.reached else self.max_time
+        return min(r.time, self.max_time) if r.reached else self.max_time
 
     def excess(self, u):
-        return self.time(u) - self.target
-
-    def seed(self, x, result):
-        """Store a run already simulated at x (with the default horizon)."""
-        if result is not None:
-            self.cache[math.log(x)] = result
+        return self.time(u) - self.within
 
 
 def _smallest_meeting(runs, lo, hi, xtol):
@@ -361,14 +356,19 @@ def _smallest_meeting(runs, lo, hi, xtol):
     if runs.excess(u_hi) > 0.0:
         raise ValueError("the upper bracket does not meet the target")
     u = solvers.brentq(runs.excess, u_lo, u_hi, xtol=xtol)
+    for _ in range(8):                  # the root is where t = target: step to the side that meets it
+        if runs.excess(u) <= 0.0:
+            break
+        u = min(u + xtol, u_hi)
     return math.exp(u), u
 
 
-def _speeds_to_sixty(si, motor):
-    """Speed grid [0, 60 mph] with the motor-table breakpoints [m/s]."""
-    grid = np.linspace(0.0, SIXTY_MPH, GRID_POINTS)
-    rows = np.asarray(motor.speed) * si["vehicle_wheel_radius"] / si["drivetrain_gear_ratio"]
-    return np.union1d(grid, rows[(rows > 0) & (rows < SIXTY_MPH)])
+def _run_speeds(si, powertrain, target):
+    """Speed grid over the target's run [v_from, v_to] with every motor's kinks [m/s]."""
+    grid = np.linspace(target.v_from, target.v_to, GRID_POINTS)
+    ratio = si["vehicle_wheel_radius"] / si["drivetrain_gear_ratio"]
+    kinks = np.concatenate([np.ravel(m.kink_speeds()) * ratio for m in _motors(powertrain)])
+    return np.union1d(grid, kinks[(kinks > target.v_from) & (kinks < target.v_to)])
 
 
 def _limits_words(run, other):
@@ -381,172 +381,206 @@ def _limits_words(run, other):
 
 
 def _infeasible(quantity, unit, target, best, saturation, sat_run, evaluations, what, other):
+    label = "0-60 mph" if _is_zero_to_sixty(target) else target.label
     if not sat_run.reached:
         text = f"infeasible: even with unlimited {what}, {sat_run.reason}"
     else:
-        text = (f"infeasible: even with unlimited {what} the best 0-60 mph time is {best:.4g} s, "
-                f"above the {target:g} s target; {_limits_words(sat_run, other)}")
-    return ZeroToSixtyRequirement(quantity, unit, target, False, math.nan, math.nan, best, saturation, text,
-                                  evaluations, sat_run)
+        text = (f"infeasible: even with unlimited {what} the best {label} time is {best:.4g} s, "
+                f"above the {target.within:g} s target; {_limits_words(sat_run, other)}")
+    return TargetRequirement(quantity, unit, target.within, False, math.nan, math.nan, best, saturation, text,
+                             evaluations)
 
 
-def zero_to_sixty_required_battery_power(si, motor, *, xtol=XTOL, candidate_run=None):
-    """Smallest battery power that meets the 0-60 mph target with this motor.
+def _is_zero_to_sixty(target) -> bool:
+    return target.v_from == 0.0 and target.v_to == SIXTY_MPH
+
+
+def _target(si, target):
+    return zero_to_sixty_target(si["requirements_zero_to_sixty"]) if target is None else target
+
+
+def required_battery_power(si, motor, target=None, *, xtol=XTOL) -> TargetRequirement:
+    """Smallest battery power that meets an acceleration target with these motors.
 
     Parameters
     ----------
     si : dict
-        SI inputs (:attr:`evbook.io.inputs.Inputs.si`); the target is
-        ``requirements_zero_to_sixty`` [s]; ``battery_max_power`` [W] is the
-        candidate's value (used only as a bracket end when it meets the target).
-    motor : evbook.io.inputs.MotorCurve
-        Full-load curve.
+        SI inputs (:attr:`evbook.io.inputs.Inputs.si`); ``battery_max_power``
+        [W] is the candidate's value (used only as a bracket end when it meets
+        the target).
+    motor : one motor or a Powertrain (see :func:`powertrain_of`).
+    target : AccelerationTarget, optional
+        ``v_from``, ``v_to`` [m/s], ``within`` [s]; default the 0-60 mph
+        requirement ``requirements_zero_to_sixty``.
     xtol : float
         Tolerance on ln(P) [-], i.e. relative tolerance on the power.
-    candidate_run : ZeroToSixtyResult, optional
-        ``simulate_zero_to_sixty(si, motor)`` if already computed (saves a run).
 
     Returns
     -------
-    ZeroToSixtyRequirement
+    TargetRequirement
         ``value`` is P_b,min [W]; when infeasible, ``best_time`` is the time
         with unlimited battery power and ``text`` says what limits it.
 
     Notes
     -----
-    Monotonicity: a larger P_b,max only raises the battery cap
-    P_b,max eff / omega on the motor torque, so the tractive force at every
-    speed (eqs. 21-23) is not lower and, since a = a(V) (eq. 17), the 0-60 time
-    is not longer. Beyond the saturation power
-    P_sat = max over the run's speeds of min(T_max, F_xmax r / G) omega / eff,
-    the cap never binds and the time is constant: that time is the best one
-    (motor torque curve and traction only). It is computed first; if it
+    Monotonicity: a larger P_b,max only relaxes the battery's share of the
+    motors' forces (:func:`evbook.physics.powertrain.battery_share`), so the
+    tractive force at every speed (eqs. 21-23) is not lower and, since
+    a = a(V) (eq. 17), the time is not longer. Beyond the saturation power
+    P_sat, the largest battery power the run draws with an unlimited battery
+    over a speed grid of the run, the time is constant: that time is the best
+    one (motor torque curves and traction only). It is computed first; if it
     misses the target, no battery power can meet it.
 
     Bracket: lower end max(P_kin, P_hold), both necessary conditions:
-    P_kin = m V_60^2 / (2 t_60 eff_max) (the kinetic energy at 60 mph must be
-    delivered within t_60 at a motor power of at most P_b,max eff_max, with
-    the road load only adding to it) and P_hold = (D_A + R_x + W_x) V_60 / eff
-    at 60 mph (below it the acceleration is negative at 60 mph, eq. 17 with
-    a = 0 and eq. 4). Upper end: the candidate's power if it meets the target,
-    else P_sat. brentq on ln(P).
+    P_kin = m (V_to^2 - V_from^2) / (2 t eff_max) (the kinetic energy gained
+    must be delivered within t at a motor power of at most P_b,max eff_max,
+    the road load only adding to it) and P_hold = (D_A + R_x + W_x) V_to /
+    eff_max at the target speed (below it the acceleration is negative there,
+    eq. 17 with a = 0 and eq. 4). Upper end: the candidate's power if it meets
+    the target, else P_sat. brentq on ln(P).
     """
-    target = si["requirements_zero_to_sixty"]
-    runs = _Runs(lambda p: (dict(si, battery_max_power=p), motor), target)
-    speeds = _speeds_to_sixty(si, motor)
+    powertrain = powertrain_of(si, motor)
+    target = _target(si, target)
+    runs = _Runs(si, powertrain, target, "battery_max_power")
+    speeds = _run_speeds(si, powertrain, target)
     grade = si["environment_grade"]
-    unlimited = tractive_forces(dict(si, battery_max_power=math.inf), motor, speeds, grade)
-    need = (np.minimum(unlimited["table_force"], unlimited["traction_limit"]) * speeds
-            / unlimited["motor_efficiency"])                     # F V = T omega, drawn as T omega / eff
+    need = tractive_forces(si, powertrain, speeds, grade, battery_max_power=math.inf)["battery_power"]
     saturation = SATURATION_MARGIN * float(np.max(need))
     if not saturation > 0.0:
         saturation = max(si["battery_max_power"], 1.0)
-    sat = runs.run(math.log(saturation), full=True)
-    best = sat.time_to_60 if sat.reached else math.nan
-    if not best <= target:                               # False for nan
-        return _infeasible("battery_max_power", "W", target, best, saturation, sat, runs.count,
-                           "battery power", "the motor's torque curve")
-    hi = saturation
-    if candidate_run is not None:
-        runs.seed(si["battery_max_power"], candidate_run)
     cand = si["battery_max_power"]
-    if cand < saturation and runs.excess(math.log(cand)) <= 0.0:
-        hi = cand
-    mass = _mass(si)
-    eff_max = float(np.max(motor.efficiency))
-    p_kin = 0.5 * mass * SIXTY_MPH**2 / (target * eff_max)
-    eff60 = float(motor_efficiency(motor_speed(SIXTY_MPH, si["drivetrain_gear_ratio"], si["vehicle_wheel_radius"]),
-                                   motor.speed, motor.efficiency))
-    p_hold = float(road_load_force(si, SIXTY_MPH, grade)) * SIXTY_MPH / eff60
+    u_sat, u_cand = math.log(saturation), math.log(cand)
+    sat, _ = runs.runs([u_sat, u_cand])
+    best = sat.time if sat.reached else math.nan
+    if not best <= target.within:                          # False for nan
+        return _infeasible("battery_max_power", "W", target, best, saturation, sat, runs.count,
+                           "battery power", "the motors' torque curves")
+    hi = cand if cand < saturation and runs.excess(u_cand) <= 0.0 else saturation
+    eff_max = _max_efficiency(powertrain)
+    p_kin = 0.5 * _mass(si) * (target.v_to**2 - target.v_from**2) / (target.within * eff_max)
+    p_hold = float(road_load_force(si, target.v_to, grade)) * target.v_to / eff_max
     lo = max(p_kin, p_hold)
     if not lo > 0.0:
         lo = hi / 4.0
     value, u = _smallest_meeting(runs, lo, hi, xtol)
-    run = runs.run(u)
     time = runs.time(u)
-    text = f"{value / 1000:.4g} kW meets the {target:g} s target ({time:.3f} s)"
-    return ZeroToSixtyRequirement("battery_max_power", "W", target, True, value, time, best, saturation, text,
-                                  runs.count, run)
+    text = f"{value / 1000:.4g} kW meets the {target.within:g} s target ({time:.3f} s)"
+    return TargetRequirement("battery_max_power", "W", target.within, True, value, time, best, saturation, text,
+                             runs.count)
 
 
-def zero_to_sixty_required_torque_scale(si, motor, *, xtol=XTOL, candidate_run=None):
-    """Smallest factor on the motor's torque curve that meets the 0-60 target.
+def required_torque_scale(si, motor, target=None, *, xtol=XTOL) -> TargetRequirement:
+    """Smallest factor on every motor's torque (and a datasheet motor's power) that meets a target.
 
     Parameters
     ----------
     si : dict
-        SI inputs; the target is ``requirements_zero_to_sixty`` [s]; the
-        battery power ``battery_max_power`` [W] stays as given.
-    motor : evbook.io.inputs.MotorCurve
-        Full-load curve; its torque column is scaled (speeds, efficiencies
-        and the speed limit unchanged).
+        SI inputs; the battery power ``battery_max_power`` [W] stays as given.
+    motor : one motor or a Powertrain (see :func:`powertrain_of`).
+    target : AccelerationTarget, optional
+        Default the 0-60 mph requirement.
     xtol : float
         Tolerance on ln(scale) [-].
-    candidate_run : ZeroToSixtyResult, optional
-        ``simulate_zero_to_sixty(si, motor)`` (scale 1) if already computed.
 
     Returns
     -------
-    ZeroToSixtyRequirement
-        ``value`` is the scale s_min [-]; the torque curve a supplier must meet
-        is s_min times the given one. When infeasible, ``best_time`` is the
-        time with an unlimited torque curve.
+    TargetRequirement
+        ``value`` is the scale s_min [-]; the torque curves a supplier must meet
+        are s_min times the given ones (speeds, efficiencies and speed limits
+        unchanged). When infeasible, ``best_time`` is the time with unlimited
+        torque.
 
     Notes
     -----
-    Monotonicity: the available torque min(s T_max, P_b,max eff / omega) does
-    not fall as s grows, so neither does the force (eqs. 21-23): the time is
-    not longer. It stops improving where s T_max exceeds both the battery cap
-    and the traction limit at every speed of the run (s_sat, the maximum of
-    min(battery cap, F_xmax r / G) / T_max over the speeds; the cap is
-    unbounded at rest, so near rest only traction saturates). The time at
-    s_sat is the best one (battery power and traction only).
+    Monotonicity: each motor's force at the tyres, s M_i(V), does not fall as
+    s grows, and neither does what the tyres and the battery let through
+    (eqs. 21-23), so the time is not longer. It stops improving where every
+    axle is held by its tyres or the battery at every speed of the run:
+    s_sat is the largest ratio, over the run's speeds and the axles, of the
+    force the axle delivers with an unlimited torque to the force its motor
+    gives at s = 1. The time at s_sat is the best one.
 
-    Bracket: lower end max(s_kin, s_hold) with s_kin = m V_60 r / (t_60 G T_peak)
-    (the net force never exceeds G s T_peak / r, so t >= m V_60 / that) and
-    s_hold = (D_A + R_x + W_x) r / (G T_max(omega_60)) (below it the table torque
-    cannot hold 60 mph). Upper end 1 if the given motor meets the target, else
-    s_sat. brentq on ln(s).
+    Bracket: lower end s_kin = m (V_to - V_from) r / (t G sum T_peak) (the net
+    force never exceeds G s sum T_peak / r, so t >= m dV / that). Upper end 1
+    if the given motors meet the target, else s_sat. brentq on ln(s).
     """
-    target = si["requirements_zero_to_sixty"]
-    runs = _Runs(lambda s: (si, scaled_motor(motor, s)), target)
-    speeds = _speeds_to_sixty(si, motor)
+    powertrain = powertrain_of(si, motor)
+    target = _target(si, target)
+    runs = _Runs(si, powertrain, target, "motor_torque_scale")
+    speeds = _run_speeds(si, powertrain, target)
     grade = si["environment_grade"]
-    f = tractive_forces(si, motor, speeds, grade)
-    gear, radius = si["drivetrain_gear_ratio"], si["vehicle_wheel_radius"]
-    omega = f["motor_speed"]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        cap_force = np.where(omega > 0, gear / radius * si["battery_max_power"] * f["motor_efficiency"]
-                             / np.where(omega > 0, omega, 1.0), np.inf)
-        ratio = np.minimum(cap_force, f["traction_limit"]) / f["table_force"]
-    ratio = ratio[(f["table_force"] > 0) & np.isfinite(ratio)]
-    saturation = SATURATION_MARGIN * float(np.max(ratio)) if ratio.size else 1.0
+    one = tractive_forces(si, powertrain, speeds, grade)
+    big = tractive_forces(si, powertrain, speeds, grade, motor_torque_scale=1e6)
+    ratios = []
+    for axle in ("front", "rear"):
+        motor_force = one[f"{axle}_motor_force"]
+        ok = motor_force > 0
+        if ok.any():
+            ratios.append(np.max(big[f"{axle}_force"][ok] / motor_force[ok]))
+    saturation = SATURATION_MARGIN * float(max(ratios)) if ratios else 1.0
     if not saturation > 0.0:
         saturation = 1.0
-    sat = runs.run(math.log(saturation), full=True)
-    best = sat.time_to_60 if sat.reached else math.nan
-    if not best <= target:                               # False for nan
+    u_sat = math.log(saturation)
+    sat, _ = runs.runs([u_sat, 0.0])
+    best = sat.time if sat.reached else math.nan
+    if not best <= target.within:                          # False for nan
         return _infeasible("torque_scale", "-", target, best, saturation, sat, runs.count,
                            "motor torque", "the battery power")
-    hi = saturation
-    if candidate_run is not None:
-        runs.seed(1.0, candidate_run)
-    if 1.0 < saturation and runs.excess(0.0) <= 0.0:
-        hi = 1.0
-    mass = _mass(si)
-    t_peak = float(np.max(motor.torque))
-    s_kin = mass * SIXTY_MPH * radius / (target * gear * t_peak)
-    t60 = float(motor_max_torque(motor_speed(SIXTY_MPH, gear, radius), motor.speed, motor.torque))
-    s_hold = float(road_load_force(si, SIXTY_MPH, grade)) * radius / (gear * t60) if t60 > 0 else 0.0
-    lo = max(s_kin, s_hold)
-    if not lo > 0.0:
-        lo = hi / 4.0
+    hi = 1.0 if 1.0 < saturation and runs.excess(0.0) <= 0.0 else saturation
+    s_kin = (_mass(si) * (target.v_to - target.v_from) * si["vehicle_wheel_radius"]
+             / (target.within * si["drivetrain_gear_ratio"] * _peak_torque(powertrain)))
+    lo = s_kin if s_kin > 0.0 else hi / 4.0
     value, u = _smallest_meeting(runs, lo, hi, xtol)
     time = runs.time(u)
-    text = (f"torque scale {value:.4g} (peak {value * t_peak:.4g} N*m) meets the {target:g} s target "
-            f"({time:.3f} s)")
-    return ZeroToSixtyRequirement("torque_scale", "-", target, True, value, time, best, saturation, text,
-                                  runs.count, runs.run(u))
+    text = (f"torque scale {value:.4g} (peak {value * _peak_torque(powertrain):.4g} N*m) meets the "
+            f"{target.within:g} s target ({time:.3f} s)")
+    return TargetRequirement("torque_scale", "-", target.within, True, value, time, best, saturation, text,
+                             runs.count)
+
+
+@dataclass(frozen=True)
+class TargetResult:
+    """One acceleration target: its run and what it requires of the battery and the motors.
+
+    Attributes
+    ----------
+    target : AccelerationTarget
+        ``v_from``, ``v_to`` [m/s], ``within`` [s].
+    time : float
+        Simulated time [s] (nan when the target speed is not reached).
+    status : int
+        :data:`evbook.physics.powertrain.STATUS_TEXT` key.
+    passed : bool
+    traction_limited_share : float
+        Share of the run's time some axle is at its tyre limit [-].
+    battery_power, torque_scale : TargetRequirement
+        The smallest battery power [W] and torque scale [-] meeting it.
+    """
+
+    target: AccelerationTarget
+    time: float
+    status: int
+    passed: bool
+    traction_limited_share: float
+    battery_power: TargetRequirement
+    torque_scale: TargetRequirement
+
+    @property
+    def reason(self) -> str:
+        return "" if self.status == pt.REACHED else pt.STATUS_TEXT[int(self.status)]
+
+
+def target_result(si, motor, target=None, *, xtol=XTOL) -> TargetResult:
+    """The run of one acceleration target (default the 0-60 mph requirement) and its derived values."""
+    powertrain = powertrain_of(si, motor)
+    target = _target(si, target)
+    run = pt.acceleration_runs(si, powertrain, target.v_from, target.v_to)
+    time = float(run.time)
+    return TargetResult(target, time, int(run.status), bool(math.isfinite(time) and time <= target.within),
+                        float(run.traction_limited_share),
+                        required_battery_power(si, powertrain, target, xtol=xtol),
+                        required_torque_scale(si, powertrain, target, xtol=xtol))
 
 
 # ---------------------------------------------------------------------------
@@ -554,7 +588,7 @@ def zero_to_sixty_required_torque_scale(si, motor, *, xtol=XTOL, candidate_run=N
 # ---------------------------------------------------------------------------
 @dataclass(frozen=True)
 class GearRatioWindow:
-    """Gear ratios that meet the 0-60 target within the motor's speed limit.
+    """Gear ratios that meet the 0-60 target within the motors' speed limit.
 
     Attributes
     ----------
@@ -564,7 +598,7 @@ class GearRatioWindow:
         Window edges [-]; nan when empty.
     gear_ratio_speed_limit : float
         G_max_speed = omega_max r / V_cruise [-], the largest ratio that keeps
-        the motor within its speed limit at the maximum cruise speed.
+        the fastest motor within its speed limit at the maximum cruise speed.
     upper_limited_by : str
         ``"motor speed at cruise"`` (the upper edge is G_max_speed),
         ``"motor speed at 60 mph"`` (cruise below 60 mph), ``"0-60 time"``,
@@ -575,7 +609,7 @@ class GearRatioWindow:
     text : str
         The window in words.
     evaluations : int
-        Number of 0-60 simulations run.
+        Number of runs simulated.
     """
 
     feasible: bool
@@ -590,14 +624,13 @@ class GearRatioWindow:
 
 
 def gear_ratio_speed_limit(si, motor):
-    """Largest gear ratio keeping the motor within its speed limit at cruise.
+    """Largest gear ratio keeping the fastest motor within its speed limit at cruise.
 
     Parameters
     ----------
     si : dict
         SI inputs: ``requirements_cruise_speed`` [m/s], ``vehicle_wheel_radius`` [m].
-    motor : evbook.io.inputs.MotorCurve
-        Full-load curve; omega_max is its last speed [rad/s].
+    motor : one motor or a Powertrain (see :func:`powertrain_of`).
 
     Returns
     -------
@@ -605,14 +638,14 @@ def gear_ratio_speed_limit(si, motor):
 
     Notes
     -----
-    omega = G V / r (the paper's G_4 of Fig. 7); the motor has no torque
-    beyond its last table speed.
+    omega = G V / r (the paper's G_4 of Fig. 7); a motor has no torque beyond
+    its speed limit (the last table speed, or a datasheet's maximum speed).
     """
-    return motor.max_speed * si["vehicle_wheel_radius"] / si["requirements_cruise_speed"]
+    return _max_motor_speed(powertrain_of(si, motor)) * si["vehicle_wheel_radius"] / si["requirements_cruise_speed"]
 
 
 def gear_ratio_window(si, motor, *, xtol=XTOL, samples=GEAR_SAMPLES):
-    """Gear ratios that meet the 0-60 target and keep the motor within its speed limit.
+    """Gear ratios that meet the 0-60 target and keep the motors within their speed limit.
 
     Parameters
     ----------
@@ -620,8 +653,7 @@ def gear_ratio_window(si, motor, *, xtol=XTOL, samples=GEAR_SAMPLES):
         SI inputs; the target is ``requirements_zero_to_sixty`` [s], the speed
         limit applies at ``requirements_cruise_speed`` [m/s];
         ``drivetrain_gear_ratio`` is replaced by each trial ratio.
-    motor : evbook.io.inputs.MotorCurve
-        Full-load curve.
+    motor : one motor or a Powertrain (see :func:`powertrain_of`).
     xtol : float
         Tolerance on ln(G) of the edges [-].
     samples : int
@@ -639,39 +671,40 @@ def gear_ratio_window(si, motor, *, xtol=XTOL, samples=GEAR_SAMPLES):
     60 mph is never reached). The window is {G : t_60(G) <= target} intersected
     with G <= G_max_speed = omega_max r / V_cruise.
 
-    Search range: from G_kin = m V_60 r / (t_60 T_peak) (the net force never
-    exceeds G T_peak / r, so every smaller G is too slow; halved until a ratio
-    too slow is found if a downhill grade breaks the bound) up to
+    Search range: from G_kin = m V_60 r / (t_60 sum T_peak) (the net force never
+    exceeds G sum T_peak / r, so every smaller G is too slow; halved until a
+    ratio too slow is found if a downhill grade breaks the bound) up to
     G_top = min(G_max_speed, just below omega_max r / V_60). ``samples``
-    log-spaced ratios are simulated; the feasible run around the fastest
-    sample is taken (the feasible set is assumed to be one interval, as for a
-    U-shape) and each inner edge is refined with brentq on ln(G). An edge at
-    G_top is the speed limit itself. When no sample meets the target, t_60 is
-    minimised (bounded Brent on ln G) between the fastest sample's
+    log-spaced ratios are simulated together; the feasible run around the
+    fastest sample is taken (the feasible set is assumed to be one interval,
+    as for a U-shape) and each inner edge is refined with brentq on ln(G). An
+    edge at G_top is the speed limit itself. When no sample meets the target,
+    t_60 is minimised (bounded Brent on ln G) between the fastest sample's
     neighbours before the window is declared empty.
     """
-    target = si["requirements_zero_to_sixty"]
-    runs = _Runs(lambda g: (dict(si, drivetrain_gear_ratio=g), motor), target)
+    powertrain = powertrain_of(si, motor)
+    target = _target(si, None)
+    runs = _Runs(si, powertrain, target, "drivetrain_gear_ratio")
     radius = si["vehicle_wheel_radius"]
-    g_speed = gear_ratio_speed_limit(si, motor)
-    g_sixty = motor.max_speed * radius / SIXTY_MPH * (1.0 - 1e-9)
+    g_speed = gear_ratio_speed_limit(si, powertrain)
+    g_sixty = _max_motor_speed(powertrain) * radius / SIXTY_MPH * (1.0 - 1e-9)
     if g_speed <= g_sixty:
         g_top, top_words = g_speed, "motor speed at cruise"
     else:
         g_top, top_words = g_sixty, "motor speed at 60 mph"
-    g_kin = _mass(si) * SIXTY_MPH * radius / (target * float(np.max(motor.torque)))
+    g_kin = _mass(si) * SIXTY_MPH * radius / (target.within * _peak_torque(powertrain))
     g_lo = min(g_kin, 0.5 * g_top)
-    us = list(np.linspace(math.log(g_lo), math.log(g_top), samples))
+    us = [float(u) for u in np.linspace(math.log(g_lo), math.log(g_top), samples)]
     for _ in range(30):                          # the bound fails only downhill
         if runs.excess(us[0]) > 0.0:
             break
         us.insert(0, us[0] - math.log(2.0))
+    runs.runs(us)
     times = np.array([runs.time(u) for u in us])
     k = int(np.argmin(times))
     best_u, best_t = us[k], float(times[k])
-    if best_t > target and 0 < k < len(us) - 1:   # a narrow window between samples?
+    if best_t > target.within and 0 < k < len(us) - 1:   # a narrow window between samples?
         from scipy.optimize import minimize_scalar   # rare: scipy's import is not paid by every build
-
         res = minimize_scalar(runs.time, bounds=(us[k - 1], us[k + 1]), method="bounded",
                               options={"xatol": xtol})
         u_min = float(res.x)
@@ -680,17 +713,16 @@ def gear_ratio_window(si, motor, *, xtol=XTOL, samples=GEAR_SAMPLES):
             times = np.array([runs.time(u) for u in us])
             k = us.index(u_min)
             best_u, best_t = u_min, float(times[k])
-    if best_t > target:
-        best_run = runs.run(best_u, full=True)         # the time is reported: no short horizon
-        reached = best_run.reached
-        best_t = best_run.time_to_60
-        best = f"best 0-60 mph time {best_t:.4g} s at G = {math.exp(best_u):.4g}" if reached else \
+    if best_t > target.within:
+        best_run = runs.run(best_u)
+        best_t = best_run.time
+        best = f"best 0-60 mph time {best_t:.4g} s at G = {math.exp(best_u):.4g}" if best_run.reached else \
             f"60 mph is not reached at any ratio tried ({best_run.reason})"
         text = (f"empty: no gear ratio up to {g_top:.4g} (the motor's speed limit at "
                 f"{'the cruise speed' if top_words.endswith('cruise') else '60 mph'}) meets the "
-                f"{target:g} s target; {best}")
+                f"{target.within:g} s target; {best}")
         return GearRatioWindow(False, math.nan, math.nan, g_speed, "", math.exp(best_u),
-                               best_t if reached else math.nan, text, runs.count)
+                               best_t if best_run.reached else math.nan, text, runs.count)
     i = k
     while i > 0 and runs.excess(us[i - 1]) <= 0.0:
         i -= 1
@@ -709,7 +741,7 @@ def gear_ratio_window(si, motor, *, xtol=XTOL, samples=GEAR_SAMPLES):
             "motor speed at 60 mph": " (upper end: the motor's speed limit at 60 mph)",
             "0-60 time": " (both ends: the 0-60 time)"}[upper]
     text = f"{g_min:.4g} to {g_max:.4g}{note}"
-    if np.any(times[:max(i - 1, 0)] <= target) or np.any(times[j + 2:] <= target):
+    if np.any(times[:max(i - 1, 0)] <= target.within) or np.any(times[j + 2:] <= target.within):
         text += "; other sampled ratios outside this range also meet the target"
     return GearRatioWindow(True, g_min, g_max, g_speed, upper, math.exp(best_u), best_t, text, runs.count)
 
@@ -727,13 +759,13 @@ class TopSpeed:
         Top speed [m/s].
     limited_by : str
         ``"road load"`` (available force = road load there),
-        ``"motor speed limit"``, ``"speed limiter"`` (``vehicle.top_speed_limit``, issue 12)
+        ``"motor speed limit"``, ``"speed limiter"`` (``vehicle.top_speed_limit``)
         or ``"cannot move"`` (speed 0).
     force_limited_by : str
         What sets the available force at the top speed: ``"traction"``,
         ``"battery power"`` or ``"motor torque"``.
     motor_limit_speed : float
-        omega_max r / G [m/s].
+        omega_max r / G of the fastest motor [m/s].
     text : str
         In words.
     """
@@ -752,8 +784,7 @@ def top_speed(si, motor):
     ----------
     si : dict
         SI inputs; the grade is ``environment_grade`` [rad].
-    motor : evbook.io.inputs.MotorCurve
-        Full-load curve.
+    motor : one motor or a Powertrain (see :func:`powertrain_of`).
 
     Returns
     -------
@@ -762,47 +793,49 @@ def top_speed(si, motor):
     Notes
     -----
     Eq. 17 with a = 0: the first speed from rest at which the available force
-    min(G T / r, F_xmax) (T capped by the battery power) falls to the road load
-    D_A + R_x + W sin(theta), found on a speed grid and refined with brentq;
-    or the motor's speed limit omega_max r / G, whichever is lower. Accelerating
-    from rest, the vehicle cannot pass the first such speed, so it is the top
-    speed even if the force exceeds the load again higher up.
+    (the motors' torque through the gears, capped by the battery power and the
+    tyres) falls to the road load D_A + R_x + W sin(theta), found on a speed
+    grid and refined with brentq; or the motors' speed limit omega_max r / G,
+    or the speed limiter, whichever is lower. Accelerating from rest, the
+    vehicle cannot pass the first such speed, so it is the top speed even if
+    the force exceeds the load again higher up.
     """
+    powertrain = powertrain_of(si, motor)
     grade = si["environment_grade"]
-    v_lim = float(motor_speed_limit_vehicle_speed(si, motor))
-    v_in = v_lim
-    while motor_speed(v_in, si["drivetrain_gear_ratio"], si["vehicle_wheel_radius"]) > motor.max_speed:
-        v_in = math.nextafter(v_in, 0.0)             # the last speed with table torque
+    p, _ = pt.parameters(si)
+    v_in = float(pt.motor_limit_speed(p, powertrain, 1)[0])  # the last speed with motor torque
+    v_lim = float(motor_speed_limit_vehicle_speed(si, powertrain))
     grid = np.linspace(0.0, v_in, GRID_POINTS)
 
     def net(v):
-        return available_tractive_force(si, motor, v, grade) - road_load_force(si, v, grade)
+        return tractive_forces(si, powertrain, v, grade)["net_force"]
 
     values = net(grid)
     if not values[0] > 0.0:
-        f = tractive_forces(si, motor, 0.0, grade)
+        f = tractive_forces(si, powertrain, 0.0, grade)
         return TopSpeed(0.0, "cannot move", _limited_by(f), v_lim,
                         "0: the force at rest does not exceed the grade force plus rolling resistance")
     bad = np.flatnonzero(values <= 0.0)
     limiter = si.get("vehicle_top_speed_limit", math.inf)
     if bad.size == 0:
         if v_lim > limiter:
-            return _limited_top_speed(si, motor, grade, v_lim, limiter)
-        f = tractive_forces(si, motor, v_in, grade)
+            return _limited_top_speed(si, powertrain, grade, v_lim, limiter)
+        f = tractive_forces(si, powertrain, v_in, grade)
         return TopSpeed(v_lim, "motor speed limit", _limited_by(f), v_lim,
-                        f"{v_lim * 3.6:.4g} km/h: the motor's speed limit ({motor.max_speed * 30 / math.pi:.5g} rpm)")
+                        f"{v_lim * 3.6:.4g} km/h: the motor's speed limit "
+                        f"({_max_motor_speed(powertrain) * 30 / math.pi:.5g} rpm)")
     k = int(bad[0])
     v = solvers.brentq(lambda x: float(net(x)), float(grid[k - 1]), float(grid[k]), xtol=1e-12, rtol=1e-15)
-    f = tractive_forces(si, motor, v, grade)
+    f = tractive_forces(si, powertrain, v, grade)
     if v > limiter:
-        return _limited_top_speed(si, motor, grade, v_lim, limiter)
+        return _limited_top_speed(si, powertrain, grade, v_lim, limiter)
     return TopSpeed(v, "road load", _limited_by(f), v_lim,
                     f"{v * 3.6:.4g} km/h: the available force ({_limited_by(f)} limited) meets the road load")
 
 
-def _limited_top_speed(si, motor, grade, v_lim, limiter):
-    """The top speed set by the speed limiter (``vehicle.top_speed_limit``, issue 12)."""
-    f = tractive_forces(si, motor, limiter, grade)
+def _limited_top_speed(si, powertrain, grade, v_lim, limiter):
+    """The top speed set by the speed limiter (``vehicle.top_speed_limit``)."""
+    f = tractive_forces(si, powertrain, limiter, grade)
     return TopSpeed(limiter, "speed limiter", _limited_by(f), v_lim,
                     f"{limiter * 3.6:.4g} km/h: the speed limiter (vehicle.top_speed_limit)")
 
@@ -835,8 +868,10 @@ class GradeLimit:
 
 
 def _grade_limit(si, motor, speed):
+    powertrain = powertrain_of(si, motor)
+
     def net(theta):
-        return float(available_tractive_force(si, motor, speed, theta) - road_load_force(si, speed, theta))
+        return float(tractive_forces(si, powertrain, speed, theta)["net_force"])
 
     # net falls with theta for theta >= 0 (d/dtheta = -W cos - k W b sin while
     # traction limited, -W cos otherwise); below 0 only down to where
@@ -848,7 +883,7 @@ def _grade_limit(si, motor, speed):
         theta = hi
     else:
         theta = solvers.brentq(net, lo, hi, xtol=1e-13, rtol=1e-15)
-    limited = _limited_by(tractive_forces(si, motor, speed, theta), motor)
+    limited = _limited_by(tractive_forces(si, powertrain, speed, theta))
     slope = float(slope_percent(theta))
     return GradeLimit(speed, theta, slope, limited,
                       f"{slope:.4g} % ({math.degrees(theta):.3g} deg), {limited} limited")
@@ -861,15 +896,14 @@ def max_grade_at_speed(si, motor, speed=None):
     ----------
     si : dict
         SI inputs; ``requirements_grade_speed`` [m/s] is the default speed.
-    motor : evbook.io.inputs.MotorCurve
-        Full-load curve.
+    motor : one motor or a Powertrain (see :func:`powertrain_of`).
     speed : float, optional
         V [m/s].
 
     Returns
     -------
     GradeLimit
-        The largest theta with min(G T / r, F_xmax(theta)) >= D_A + R_x + W sin(theta).
+        The largest theta with F_x(V, theta) >= D_A + R_x + W sin(theta).
 
     Notes
     -----
@@ -889,22 +923,19 @@ def max_start_grade(si, motor):
     ----------
     si : dict
         SI inputs.
-    motor : evbook.io.inputs.MotorCurve
-        Full-load curve.
+    motor : one motor or a Powertrain (see :func:`powertrain_of`).
 
     Returns
     -------
     GradeLimit
-        At V = 0: the largest theta with min(G T_max(0) / r, F_xmax(theta))
-        >= W sin(theta) + R_x.
+        At V = 0: the largest theta with F_x(0, theta) >= W sin(theta) + R_x.
 
     Notes
     -----
     At rest there is no aerodynamic force and the battery cap does not bind
-    (no power is drawn at omega = 0), so the force is the motor's stall torque
-    through the gear, G T_max(0) / r (eq. 21), or the traction limit
-    mu (W b cos(theta) - R_x h) / (L - mu h) (eq. 23 at V = 0; front drive:
-    mu (W c cos(theta) + R_x h) / (L + mu h)).
+    (no power is drawn at omega = 0), so the force is the motors' stall torque
+    through the gear, G T_max(0) / r (eq. 21), or the tyres' limit (eq. 23 at
+    V = 0; front drive: mu (W c cos(theta) + R_x h) / (L + mu h)).
     """
     return _grade_limit(si, motor, 0.0)
 
@@ -945,8 +976,7 @@ def gradeability(si, motor):
     ----------
     si : dict
         SI inputs; ``requirements_grade_speed`` [m/s], ``requirements_grade`` [rad].
-    motor : evbook.io.inputs.MotorCurve
-        Full-load curve.
+    motor : one motor or a Powertrain (see :func:`powertrain_of`).
 
     Returns
     -------
@@ -983,10 +1013,11 @@ class ComponentRequirements:
     rated_battery_current : float
         rated_battery_power / U [A].
     rated_speed_within_limit : bool
-        Whether rated_motor_speed <= the motor's last table speed.
+        Whether rated_motor_speed <= the fastest motor's speed limit.
     peak_motor_power, peak_motor_torque, peak_battery_power, peak_battery_current : float
-        Largest T omega [W], T [N*m], T omega / eff [W] and that over U [A] of
-        the full-throttle run from rest (to 60 mph, or as far as it gets).
+        Largest T omega [W], T [N*m] (summed over the motors), drawn battery
+        power [W] and that over U [A] of the full-throttle run from rest (to
+        60 mph, or as far as it gets).
     peak_run_reached : bool
         Whether that run reached 60 mph.
     """
@@ -1011,10 +1042,11 @@ def component_requirements(si, motor, run=None):
     ----------
     si : dict
         SI inputs.
-    motor : evbook.io.inputs.MotorCurve
-        Full-load curve (the peaks depend on it; the rated values do not).
-    run : ZeroToSixtyResult, optional
-        ``simulate_zero_to_sixty(si, motor)`` if already computed.
+    motor : one motor or a Powertrain (see :func:`powertrain_of`; the peaks
+        depend on it, the rated values do not).
+    run : PowertrainRun, optional
+        :func:`evbook.physics.powertrain_run.zero_to_sixty` of the vehicle, if
+        already computed.
 
     Returns
     -------
@@ -1031,17 +1063,17 @@ def component_requirements(si, motor, run=None):
     at cruise. Peak: the 0-60 requirement "determines the maximum outputs
     from the batteries and the motors" (Sec. III).
     """
+    powertrain = powertrain_of(si, motor)
     ss = steady_state(si)
-    omega = float(motor_speed(si["requirements_cruise_speed"], si["drivetrain_gear_ratio"],
-                              si["vehicle_wheel_radius"]))
+    omega = float(si["requirements_cruise_speed"] * si["drivetrain_gear_ratio"] / si["vehicle_wheel_radius"])
     power = float(ss["cruise_wheel_power"])
     battery = float(ss["cruise_battery_draw"])
     if run is None:
-        run = simulate_zero_to_sixty(si, motor)
+        run, _ = zero_to_sixty(si, powertrain)
     return ComponentRequirements(
         rated_motor_power=power, rated_motor_speed=omega, rated_motor_torque=power / omega,
         rated_battery_power=battery, rated_battery_current=battery / si["battery_voltage"],
-        rated_speed_within_limit=bool(omega <= motor.max_speed),
+        rated_speed_within_limit=bool(omega <= _max_motor_speed(powertrain)),
         peak_motor_power=run.peak_motor_power, peak_motor_torque=run.peak_motor_torque,
         peak_battery_power=run.peak_battery_power, peak_battery_current=run.peak_battery_current,
         peak_run_reached=run.reached,
@@ -1089,17 +1121,17 @@ UNITS = {
 class DerivedRequirements:
     """Every derived requirement of one vehicle (see :func:`derive_requirements`)."""
 
-    battery_power: ZeroToSixtyRequirement
-    torque_scale: ZeroToSixtyRequirement
+    battery_power: TargetRequirement
+    torque_scale: TargetRequirement
     gear_ratio: GearRatioWindow
     top_speed: TopSpeed
     gradeability: Gradeability
     components: ComponentRequirements
-    candidate_run: ZeroToSixtyResult = field(repr=False, compare=False, default=None)
+    candidate_run: PowertrainRun = field(repr=False, compare=False, default=None)
 
     @property
     def simulations(self) -> int:
-        """0-60 simulations run in total."""
+        """Runs simulated in total."""
         return 1 + self.battery_power.evaluations + self.torque_scale.evaluations + self.gear_ratio.evaluations
 
     def to_dict(self) -> dict:
@@ -1146,10 +1178,9 @@ def derive_requirements(si, motor, *, xtol=XTOL) -> DerivedRequirements:
     ----------
     si : dict
         SI inputs (:attr:`evbook.io.inputs.Inputs.si`).
-    motor : evbook.io.inputs.MotorCurve
-        Full-load curve.
+    motor : one motor or a Powertrain (see :func:`powertrain_of`).
     xtol : float
-        Relative tolerance of the root-found 0-60 values [-].
+        Relative tolerance of the root-found values [-].
 
     Returns
     -------
@@ -1160,17 +1191,17 @@ def derive_requirements(si, motor, *, xtol=XTOL) -> DerivedRequirements:
 
     Notes
     -----
-    About 30 0-60 simulations for the F-150 (:attr:`DerivedRequirements.simulations`),
-    each a few ms: 0.1-0.2 s in all once scipy is imported. The candidate's
-    own run is shared between the searches and gives the peak values.
+    The candidate's own run gives the peak values; the searches simulate
+    their samples together (:func:`evbook.physics.powertrain.acceleration_runs`).
     """
-    run = simulate_zero_to_sixty(si, motor)
+    powertrain = powertrain_of(si, motor)
+    run, _ = zero_to_sixty(si, powertrain)
     return DerivedRequirements(
-        battery_power=zero_to_sixty_required_battery_power(si, motor, xtol=xtol, candidate_run=run),
-        torque_scale=zero_to_sixty_required_torque_scale(si, motor, xtol=xtol, candidate_run=run),
-        gear_ratio=gear_ratio_window(si, motor, xtol=xtol),
-        top_speed=top_speed(si, motor),
-        gradeability=gradeability(si, motor),
-        components=component_requirements(si, motor, run),
+        battery_power=required_battery_power(si, powertrain, xtol=xtol),
+        torque_scale=required_torque_scale(si, powertrain, xtol=xtol),
+        gear_ratio=gear_ratio_window(si, powertrain, xtol=xtol),
+        top_speed=top_speed(si, powertrain),
+        gradeability=gradeability(si, powertrain),
+        components=component_requirements(si, powertrain, run),
         candidate_run=run,
     )

@@ -25,9 +25,10 @@ class BuildReport:
     formula_count: int
     warnings: list = field(default_factory=list)
     dynamic: object = None
-    acceleration: object = None           # model.acceleration.AccelerationResults (issue 12)
+    acceleration: object = None           # model.acceleration.AccelerationResults
     estimate: object = None       # model.studies.StudyEstimate
     cycles: object = None
+    derived: object = None        # physics.derive.DerivedRequirements
 
     def summary(self) -> str:
         r = self.results
@@ -66,8 +67,9 @@ class BuildReport:
                 t = f"{res.time:10.2f} s" if res.status == 0 else f"  not reached: {res.reason}"
                 lines.append(f"  {res.target.label:<22} {t}  (target {res.target.within:g} s: "
                              f"{'PASS' if res.passed else 'FAIL'})")
-            lines.append(f"  top speed               {self.acceleration.top_speed * 3.6:10.1f} km/h  "
-                         f"({self.acceleration.top_speed_by})")
+        if self.derived is not None:
+            top = self.derived.top_speed
+            lines.append(f"  top speed               {top.speed * 3.6:10.1f} km/h  ({top.limited_by})")
         if self.cycles is not None:
             for row in self.cycles.rows:
                 r = row.result
@@ -182,4 +184,4 @@ def build_workbook(input_file=None, output=None, *, from_book=None, force=False,
                                 f"({got / 1000:.1f} km) misses requirements.range "
                                 f"({inp.si['requirements_range'] / 1000:.1f} km)")
     return BuildReport(out, results, book.formulas_written(), warnings, dynamic, models.acceleration,
-                       estimate=models.estimate, cycles=models.cycles)
+                       estimate=models.estimate, cycles=models.cycles, derived=models.derived)

@@ -3,8 +3,9 @@
 One block per ``requirements.acceleration`` target (or the 0-60 mph shorthand):
 the simulated time ``acceleration_<from>_<to>_time`` [s], the margin and
 PASS/FAIL (live formulas over the target), and the smallest battery power
-[kW] and torque scale [-] that meet it (root finding, :mod:`evbook.physics.targets`);
-then the top speed and, for a datasheet motor, the largest gear ratio. The
+[kW] and torque scale [-] that meet it (root finding, :mod:`evbook.physics.derive`).
+The top speed, gear-ratio window and gradeability of every vehicle are in the
+derived block (:mod:`.derived`). The
 issue-12 input blocks (datasheet motors, a motor per axle, the targets) are
 kept as text in the cell named ``powertrain_spec`` so that the workbook reads
 back (``evbook build --from``, ``check``, ``export``).
@@ -72,10 +73,10 @@ def write_acceleration(w, row: int) -> int:
         stem = t.name[:-len("_time")]
         for name, label, v, scale, unit, us, cand_f, cand_v, text in (
                 (f"{stem}_required_battery_power", "Minimum battery power for the target",
-                 res.required_battery_power, 1e-3, "kW", kw_hp, "=battery_max_power/1000",
-                 si["battery_max_power"] / 1000, res.power_text),
+                 res.battery_power.value, 1e-3, "kW", kw_hp, "=battery_max_power/1000",
+                 si["battery_max_power"] / 1000, res.battery_power.text),
                 (f"{stem}_required_torque_scale", "Minimum factor on every motor's torque (and datasheet power)",
-                 res.required_torque_scale, 1.0, "-", None, "=1", 1.0, res.scale_text)):
+                 res.torque_scale.value, 1.0, "-", None, "=1", 1.0, res.torque_scale.text)):
             ws.write_string(row, c.requirement, req, b.f_text)
             ws.write_number(row, c.target, t.within, b.f_python)
             ws.write_string(row, c.target_unit, "s", b.f_text)
@@ -97,42 +98,6 @@ def write_acceleration(w, row: int) -> int:
             b.colour_status(ws, row, c.status)
             ws.write_string(row, c.candidate_is, text, b.f_name)
             row += 1
-    # top speed and gear window
-    ws.write_string(row, c.requirement, "Maximum cruise speed", b.f_text)
-    b.formula(ws, row, c.target, "=requirements_cruise_speed*3.6", si["requirements_cruise_speed"] * 3.6, b.f_formula)
-    ws.write_string(row, c.target_unit, "km/h", b.f_text)
-    ws.write_string(row, c.component, "Top speed (limiter, motor speed limit or road load = tractive force)  "
-                            "[powertrain_top_speed]", b.f_text)
-    _value(b, ws, row, c.required, acc.top_speed * 3.6, "n/a")
-    b.define("powertrain_top_speed", SHEET_REQ, row, c.required, unit="km/h")
-    ws.write_string(row, c.unit, "km/h", b.f_text)
-    top = acc.top_speed * 3.6
-    b.formula(ws, row, c.margin, f"=powertrain_top_speed-{cell(row, c.target)}",
-              top - si["requirements_cruise_speed"] * 3.6, b.f_formula)
-    ok = top >= si["requirements_cruise_speed"] * 3.6
-    b.formula(ws, row, c.status, f'=IF(N({cell(row, c.margin)})>=0,"PASS","FAIL")', "PASS" if ok else "FAIL",
-              b.f_check)
-    b.colour_status(ws, row, c.status)
-    ws.write_string(row, c.candidate_is, f"limited by {acc.top_speed_by}", b.f_name)
-    row += 1
-    if _num(acc.gear_ratio_max):
-        ws.write_string(row, c.requirement, "Maximum cruise speed", b.f_text)
-        b.formula(ws, row, c.target, "=requirements_cruise_speed*3.6", si["requirements_cruise_speed"] * 3.6,
-                  b.f_formula)
-        ws.write_string(row, c.target_unit, "km/h", b.f_text)
-        ws.write_string(row, c.component, "Largest gear ratio: the fastest motor at its maximum speed at the "
-                        "cruise speed  [powertrain_gear_ratio_max]", b.f_text)
-        ws.write_number(row, c.required, acc.gear_ratio_max, b.f_python)
-        b.define("powertrain_gear_ratio_max", SHEET_REQ, row, c.required, unit="-")
-        ws.write_string(row, c.unit, "-", b.f_text)
-        b.formula(ws, row, c.candidate, "=drivetrain_gear_ratio", si["drivetrain_gear_ratio"], b.f_formula)
-        m = acc.gear_ratio_max - si["drivetrain_gear_ratio"]
-        b.formula(ws, row, c.margin, f"=powertrain_gear_ratio_max-{cell(row, c.candidate)}", m, b.f_formula)
-        b.formula(ws, row, c.status, f'=IF(N({cell(row, c.margin)})>=0,"PASS","FAIL")', "PASS" if m >= 0 else "FAIL",
-                  b.f_check)
-        b.colour_status(ws, row, c.status)
-        ws.write_string(row, c.candidate_is, "G_max = omega_max r / V_cruise (the hyperbola's end)", b.f_name)
-        row += 1
     if w.dynamic is None:
         why = ("a motor per axle" if acc.axle == "all" else "a datasheet motor")
         row += 1

@@ -82,8 +82,6 @@ def write_summary(w):
             ("Peak motor torque in the 0-60 run", ("=peak_motor_torque", run.peak_motor_torque), "N*m", None, "",
              None, "0-60 mph time (the motor curve)"),
         ]
-        if w.derived is None:       # no derived requirements (datasheet motor, a motor per axle): no rated torque
-            del rows[-2]
     rows += [
         ("Rated battery power", ("=cruise_battery_power", r["cruise_battery_power"]), "kW",
          ("=req_cand_battery_power", r["cand_battery_power"]), "kW", "req_status_battery_power",
