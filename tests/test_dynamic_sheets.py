@@ -38,7 +38,8 @@ def books(built_books):
 def test_summary_names_hold_the_simulation(books):
     _, wf, wv = books
     inp = inputs_mod.load(TEMPLATE)
-    run = dynamics.simulate_zero_to_sixty(inp.si, inp.motor)
+    # an independent integrator (Dormand-Prince in time, converged): the workbook's quadrature agrees to 1e-9 s
+    run = dynamics.simulate_zero_to_sixty(inp.si, inp.motor, rtol=1e-12, atol=1e-12)
     assert _cell(wv, "zero_to_sixty_time").value == pytest.approx(run.time_to_60, abs=1e-9)
     assert _cell(wv, "peak_motor_power").value == pytest.approx(run.peak_motor_power / 1000)     # kW
     assert _cell(wv, "peak_battery_power").value == pytest.approx(run.peak_battery_power / 1000)

@@ -88,11 +88,11 @@ def test_a_dynamics_only_file_builds_and_says_what_it_cannot_show(tmp_path, temp
     for sheet in ("SteadyState", "Requirements", "Sweeps", "Summary"):
         assert any(why in t for t in _texts(wv[sheet])), sheet
     # the dynamic results are there, from the same engines as with the range inputs
-    if inputs.motor is not None:
-        expected = simulate_zero_to_sixty(inputs.si, inputs.motor).time_to_60
-    else:
-        expected = float(pt.acceleration_runs(inputs.si, powertrain_of(inputs), 0.0, 26.8224).time)
+    expected = float(pt.acceleration_runs(inputs.si, powertrain_of(inputs), 0.0, 26.8224).time)
     assert _value(wv, "zero_to_sixty_time") == pytest.approx(expected, rel=1e-12)
+    if inputs.motor is not None:      # and an independent integrator in time (converged) to 1e-9 s
+        assert expected == pytest.approx(simulate_zero_to_sixty(inputs.si, inputs.motor, rtol=1e-12,
+                                                                atol=1e-12).time_to_60, abs=1e-9)
     # the cruise requirement (eq. 4) needs none of the range inputs: same value as the full file
     full = load(ROOT / "templates" / f"{template}.yaml")
     assert _value(wv, "cruise_motor_power") == pytest.approx(steady_state(full.si)["cruise_motor_power"], rel=1e-12)

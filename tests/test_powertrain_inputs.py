@@ -132,9 +132,10 @@ def test_paper_vehicle_with_rotating_mass_gear_loss_and_limiter(tmp_path):
     assert "Dynamic" in wb.sheetnames and "powertrain_spec" not in wb.defined_names
     dest = list(wb.defined_names["zero_to_sixty_time"].destinations)[0]
     inp = load(src)
-    expected = simulate_zero_to_sixty(inp.si, inp.motor).time_to_60
+    # an independent integrator in time, converged (the workbook's is a quadrature in speed)
+    expected = simulate_zero_to_sixty(inp.si, inp.motor, rtol=1e-12, atol=1e-12).time_to_60
     plain = simulate_zero_to_sixty(load(ROOT / "templates" / "f150.yaml").si, inp.motor).time_to_60
-    assert wb[dest[0]][dest[1].replace("$", "")].value == pytest.approx(expected, rel=1e-12)
+    assert wb[dest[0]][dest[1].replace("$", "")].value == pytest.approx(expected, rel=1e-10)
     assert expected > plain + 0.3                       # 60 kg and a 5 % gear loss cost time
     keys = [c.value for c in wb["Dynamic"]["A"]]
     assert {"vehicle.rotating_mass", "drivetrain.gear_efficiency", "vehicle.top_speed_limit"} <= set(keys)

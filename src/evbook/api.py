@@ -10,10 +10,11 @@ from __future__ import annotations
 from .io.inputs import Inputs
 from .io.loader import load as _load
 from .io.loader import loads as _loads
+from .model.acceleration import powertrain_of
 from .model.dynamic import TRACE_DT, ZeroToSixty
+from .physics.powertrain_run import zero_to_sixty as powertrain_zero_to_sixty
 from .model.results import SteadyState, steady_state_result
 from .physics.derive import DerivedRequirements, derive_requirements
-from .physics.dynamics import simulate_zero_to_sixty
 from .physics.grid import GridResult, zero_to_sixty_grid
 from .verify.check import CheckReport, check_workbook as _check_workbook
 from .workbook.build import BuildReport
@@ -63,10 +64,9 @@ def zero_to_sixty(inputs: Inputs, *, dt: float = TRACE_DT) -> ZeroToSixty:
     time [s], speed [m/s], acceleration [m/s^2], forces [N], powers [W] (units
     in ``DataFrame.attrs["units"]``).
     """
-    if inputs.motor is None:
+    if not inputs.motors:
         raise ValueError("the 0-60 mph run needs the motor section of the vehicle file")
-    run = simulate_zero_to_sixty(inputs.si, inputs.motor)
-    return ZeroToSixty(run, run.trace(dt))
+    return ZeroToSixty(*powertrain_zero_to_sixty(inputs.si, powertrain_of(inputs), dt))
 
 
 def grid(inputs: Inputs, **overrides) -> GridResult:
@@ -95,9 +95,9 @@ def derive(inputs: Inputs) -> DerivedRequirements:
     peak motor and battery values [W, N*m, A]; ``to_dict()`` flattens them
     (NaN where infeasible).
     """
-    if inputs.motor is None:
+    if not inputs.motors:
         raise ValueError("derived requirements need the motor section of the vehicle file")
-    return derive_requirements(inputs.si, inputs.motor)
+    return derive_requirements(inputs.si, powertrain_of(inputs))
 
 
 def build_workbook(input_file=None, output=None, *, from_book=None, force: bool = False) -> BuildReport:

@@ -1,7 +1,9 @@
 """The 0-60 mph run and the Fig. 9 sweep for validated inputs (paper Section III, eqs. 17-23).
 
-Computed in Python at build time (:mod:`evbook.physics.dynamics`,
-:mod:`evbook.physics.grid`) and written by :mod:`evbook.workbook.sheets.dynamic`.
+Computed in Python at build time over the vehicle's one powertrain model (a
+motor per driven axle, table or datasheet: :mod:`evbook.physics.powertrain`,
+the run and its trace by :mod:`evbook.physics.powertrain_run`) and written by
+:mod:`evbook.workbook.sheets.dynamic`.
 """
 
 from __future__ import annotations
@@ -11,10 +13,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..physics import dynamics, steady
 from ..physics import powertrain as pt
-from ..physics.grid import zero_to_sixty_grid
-from ..physics.powertrain_run import zero_to_sixty
+from ..physics import steady
+from ..physics.derive import SIXTY_MPH
+from ..physics.powertrain_run import PowertrainRun, PowertrainTrace, zero_to_sixty
 from .acceleration import powertrain_of
 
 TRACE_DT = 0.05          # s, the trace's output interval
@@ -44,16 +46,14 @@ def watched_inputs(items) -> tuple:
 class DynamicResults:
     """Everything the dynamic sheets show, computed by :func:`compute`."""
 
-    run: object                   # dynamics.ZeroToSixtyResult
-    trace: object                 # dynamics.ZeroToSixtyTrace
+    run: PowertrainRun            # the 0-60 mph run
+    trace: PowertrainTrace        # ... sampled every TRACE_DT
     fig9_mass: np.ndarray         # kg
     fig9_time: np.ndarray         # s, nan where 60 mph is not reached
     target: float = math.nan      # s, requirements.zero_to_sixty
     margin: float = math.nan      # s, target - 0-60 time; nan where 60 mph is not reached
     passes: bool = False          # 60 mph reached within the target
-    #: the issue-12 powertrain (datasheet motor or a motor per axle) the run used, None for the paper's
-    #: motor table (physics.dynamics); then run/trace are physics.powertrain_run.PowertrainRun/PowertrainTrace
-    powertrain: object = None
+    powertrain: object = None     # physics.powertrain.Powertrain: the motor of each driven axle
 
     #: Units of :meth:`summary`.
     SUMMARY_UNITS = {"zero_to_sixty_time": "s", "traction_limited_share": "%", "peak_motor_torque": "N*m",
@@ -98,30 +98,15 @@ class DynamicResults:
 
 
 def compute(inputs) -> DynamicResults:
-    """Run the 0-60 simulation and the Fig. 9 sweep for validated inputs."""
-    si = inputs.si
-    run = dynamics.simulate_zero_to_sixty(si, inputs.motor)
-    trace = run.trace(TRACE_DT)
-    s = steady.sweep_positions(int(si["studies_fig9_points"]))
-    lo, hi = si["studies_fig9_battery_mass_min"], si["studies_fig9_battery_mass_max"]
-    masses = lo + (hi - lo) * s
-    # all battery masses at once (vectorised quadrature; agrees with solve_ivp to well under 1 ms, tests/test_grid.py)
-    times = zero_to_sixty_grid(si, inputs.motor, battery_mass=masses).time_to_60
-    target = si["requirements_zero_to_sixty"]
-    margin = (target - run.time_to_60) if run.reached else math.nan
-    return DynamicResults(run, trace, masses, times, target, margin, bool(run.reached and margin >= 0))
-
-
-def compute_powertrain(inputs) -> DynamicResults:
-    """The 0-60 run, its trace and the Fig. 9 sweep of a vehicle with a datasheet motor or a motor per axle
-    (:mod:`evbook.physics.powertrain_run`, :func:`evbook.physics.powertrain.acceleration_runs`)."""
+    """The 0-60 run, its trace and the Fig. 9 sweep of validated inputs with a motor
+    (:func:`evbook.physics.powertrain_run.zero_to_sixty`, :func:`evbook.physics.powertrain.acceleration_runs`)."""
     si = inputs.si
     powertrain = powertrain_of(inputs)
     run, trace = zero_to_sixty(si, powertrain, TRACE_DT)
     s = steady.sweep_positions(int(si["studies_fig9_points"]))
     lo, hi = si["studies_fig9_battery_mass_min"], si["studies_fig9_battery_mass_max"]
     masses = lo + (hi - lo) * s
-    times = np.atleast_1d(pt.acceleration_runs(si, powertrain, 0.0, dynamics.SIXTY_MPH, battery_mass=masses).time)
+    times = np.atleast_1d(pt.acceleration_runs(si, powertrain, 0.0, SIXTY_MPH, battery_mass=masses).time)
     target = si["requirements_zero_to_sixty"]
     margin = (target - run.time_to_60) if run.reached else math.nan
     return DynamicResults(run, trace, masses, times, target, margin, bool(run.reached and margin >= 0), powertrain)
@@ -131,17 +116,17 @@ def compute_powertrain(inputs) -> DynamicResults:
 class ZeroToSixty:
     """A 0-60 mph run and its trace (the public API's result; :func:`evbook.zero_to_sixty`).
 
-    ``run`` is the :class:`evbook.physics.dynamics.ZeroToSixtyResult` (its
+    ``run`` is the :class:`evbook.physics.powertrain_run.PowertrainRun` (its
     fields are also readable here: ``time_to_60`` [s], ``reached``,
     ``reason``, ``peak_motor_power`` [W], ``peak_motor_torque`` [N*m],
     ``peak_battery_power`` [W], ``peak_battery_current`` [A],
     ``traction_limited_share`` [-], ...); ``trace`` the
-    :class:`evbook.physics.dynamics.ZeroToSixtyTrace` sampled at a fixed
+    :class:`evbook.physics.powertrain_run.PowertrainTrace` sampled at a fixed
     interval, with ``trace.to_pandas()`` (units in ``attrs["units"]``).
     """
 
-    run: dynamics.ZeroToSixtyResult
-    trace: dynamics.ZeroToSixtyTrace
+    run: PowertrainRun
+    trace: PowertrainTrace
 
     def __getattr__(self, name):
         if name.startswith("_"):

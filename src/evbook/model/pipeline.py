@@ -12,7 +12,6 @@ from .acceleration import compute as compute_acceleration
 from .acceleration import powertrain_of
 from .cycles import compute as compute_cycles
 from .dynamic import compute as compute_dynamic
-from .dynamic import compute_powertrain as compute_powertrain_dynamic
 from .progress import Progress
 from .studies import compute as compute_studies
 from .studies import estimate as estimate_studies
@@ -50,17 +49,11 @@ def compute_models(inp, progress=None, no_limit=False) -> Models:
                          "at the range speed; the range model (eqs. 6-16) needs a positive road load",
                          line=inp.items["requirements_average_grade"].line, source=inp.source)
     models = Models(results, estimate=est)
-    if inp.motor is not None:
+    if inp.motors:                     # every powertrain: one dynamic and derived-requirement model
         try:
             models.dynamic = compute_dynamic(inp)
         except ValueError as exc:      # contradictory inputs the loader cannot see alone
             raise InputError("vehicle", str(exc), source=inp.source) from None
-    elif inp.motors:                   # a datasheet motor or a motor per axle
-        try:
-            models.dynamic = compute_powertrain_dynamic(inp)
-        except ValueError as exc:
-            raise InputError("vehicle", str(exc), source=inp.source) from None
-    if inp.motors:                     # every powertrain: one derived-requirement model over its motors
         models.derived = derive_requirements(inp.si, powertrain_of(inp))
     if inp.uses_powertrain:
         try:

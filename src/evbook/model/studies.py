@@ -2,9 +2,9 @@
 
 Steady-state outputs come from :func:`evbook.physics.steady.steady_state`
 (point by point; the workbook writes them as live formulas with these values
-cached), dynamic outputs from the vectorised integrator
-(:func:`evbook.physics.grid.zero_to_sixty_grid`) for sweeps and from
-:func:`evbook.physics.dynamics.simulate_zero_to_sixty` for sensitivity.
+cached), dynamic outputs from the vehicle's one powertrain model, every design
+point at once (:func:`evbook.physics.powertrain.acceleration_runs`), for
+sweeps and sensitivity alike.
 """
 
 from __future__ import annotations
@@ -15,7 +15,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..io.studies import OUTPUTS, Sensitivity, Sweep, dynamic_names
-from ..physics import dynamics, grid, steady
+from ..physics import steady
+from ..physics.derive import SIXTY_MPH
 from ..physics import powertrain as pt
 from .acceleration import powertrain_of
 
@@ -50,17 +51,10 @@ def _dynamic_output(output, time, peak_battery_power, traction_limited_share):
     raise KeyError(output)
 
 
-def _powertrain_values(si, powertrain, output, overrides):
-    """The dynamic outputs from evbook.physics.powertrain (datasheet motors, a motor per axle)."""
-    res = pt.acceleration_runs(si, powertrain, 0.0, dynamics.SIXTY_MPH, **overrides)
+def _dynamic_values(si, powertrain, output, overrides):
+    """A dynamic output of the 0-60 runs at the overrides (arrays by input name, SI) [s, kW or %]."""
+    res = pt.acceleration_runs(si, powertrain, 0.0, SIXTY_MPH, **overrides)
     return _dynamic_output(output, res.time, res.peak_battery_power, res.traction_limited_share)
-
-
-def _dynamic_values(si, motor, output, overrides):
-    if isinstance(motor, pt.Powertrain):
-        return _powertrain_values(si, motor, output, overrides)
-    res = grid.zero_to_sixty_grid(si, motor, **overrides)
-    return _dynamic_output(output, res.time_to_60, res.peak_battery_power, res.traction_limited_share)
 
 
 def sweep_values(inputs, sweep: Sweep, missing: dict | None = None) -> np.ndarray:
@@ -76,7 +70,7 @@ def sweep_values(inputs, sweep: Sweep, missing: dict | None = None) -> np.ndarra
             overrides = {axes[0].name: axes[0].si_values}
         else:
             overrides = {axes[0].name: axes[0].si_values[None, :], axes[1].name: axes[1].si_values[:, None]}
-        return _dynamic_values(si, _motor(inputs), sweep.output, overrides)
+        return _dynamic_values(si, powertrain_of(inputs), sweep.output, overrides)
     shape = tuple(ax.points for ax in reversed(axes))
     out = np.empty(shape, dtype=object)
     missing = {} if missing is None else missing
@@ -101,11 +95,11 @@ def sensitivity_values(inputs, spec: Sensitivity, progress=None, missing: dict |
         kind = OUTPUTS[output][2]
         rows = []
         if kind == "dynamic":
-            base = _dynamic_one(si, _motor(inputs), output, {})
+            base = _dynamic_one(si, powertrain_of(inputs), output, {})
             for n in (n for n in spec.inputs if n in dynamic_names()):
                 # the same integrator as the base value, so that an input without effect shows exactly 0 %
-                low = _dynamic_one(si, _motor(inputs), output, {n: si[n] * (1 - spec.step)})
-                high = _dynamic_one(si, _motor(inputs), output, {n: si[n] * (1 + spec.step)})
+                low = _dynamic_one(si, powertrain_of(inputs), output, {n: si[n] * (1 - spec.step)})
+                high = _dynamic_one(si, powertrain_of(inputs), output, {n: si[n] * (1 + spec.step)})
                 rows.append((n, base, low, high))
                 if progress:
                     progress(1)
@@ -119,23 +113,11 @@ def sensitivity_values(inputs, spec: Sensitivity, progress=None, missing: dict |
     return result
 
 
-def _motor(inputs):
-    """The paper's motor table, or the issue-12 powertrain when there is none."""
-    return inputs.motor if inputs.motor is not None else powertrain_of(inputs)
-
-
-def _dynamic_one(si, motor, output, overrides):
-    if isinstance(motor, pt.Powertrain):
-        try:
-            return float(_powertrain_values(si, motor, output, overrides))
-        except ValueError:
-            return math.nan
+def _dynamic_one(si, powertrain, output, overrides):
     try:
-        run = dynamics.simulate_zero_to_sixty({**si, **overrides}, motor)
+        return float(_dynamic_values(si, powertrain, output, overrides))
     except ValueError:
         return math.nan
-    return _dynamic_output(output, run.time_to_60 if run.reached else math.nan, run.peak_battery_power,
-                           run.traction_limited_share)
 
 
 def swing(row) -> float:

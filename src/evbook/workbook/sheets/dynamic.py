@@ -95,8 +95,7 @@ def write_dynamic(w, dyn: DynamicResults):
     ws.set_column("D:D", 14)
     ws.set_column("E:E", 9)
     ws.set_column("F:F", 44)
-    how = ("solve_ivp, eqs. 17-23" if dyn.powertrain is None else
-           f"evbook.physics.powertrain: t = integral dV / a(V), eqs. 17-23 with {_powertrain_words(dyn)}")
+    how = f"evbook.physics.powertrain: t = integral dV / a(V), eqs. 17-23 with {_powertrain_words(dyn)}"
     ws.write_string(3, 0, f"Purple cells were computed in Python at build time ({how}); they do not "
                     "follow edits. Live formulas are black.", b.f_name)
     ws.write_string(4, 0, "Dynamic results stale (inputs edited since the simulation)?", b.f_subtitle)
@@ -124,7 +123,7 @@ def write_dynamic(w, dyn: DynamicResults):
         ("Distance covered in the run", "zero_to_sixty_distance", run.distance, "m",
          (run.distance / M_PER_FT, "ft")),
     ]
-    if dyn.powertrain is not None and dyn.powertrain.axle == "all":     # the torque of each axle's motor
+    if dyn.powertrain.axle == "all":     # the torque of each axle's motor
         summary[2] = ("Peak motor torque (front + rear, at one motor speed)",) + summary[2][1:]
         summary[3:3] = [
             ("Peak front motor torque", "peak_front_motor_torque", run.peak_front_motor_torque, "N*m",
@@ -170,12 +169,9 @@ def write_dynamic(w, dyn: DynamicResults):
     b.colour_status(ws, row, 1)
     w.dyn_status = status
     row += 2
-    if dyn.powertrain is None:
-        ws.write_string(row, 0, "Paper, for comparison: 9.2 s at 140 kW with its (unpublished) Figure 6 motor.",
-                        b.f_name)
-    else:
-        ws.write_string(row, 0, "The acceleration targets (requirements.acceleration) are on the Requirements "
-                                "sheet, from the same integrator.", b.f_name)
+    ws.write_string(row, 0, "Paper, for comparison: 9.2 s at 140 kW for its F-150 with its (unpublished) Figure 6 "
+                            "motor. The derived requirements and any acceleration targets are on the Requirements "
+                            "sheet, from the same model.", b.f_name)
     row += 2
     row = _simulated_with(w, row, stale_row)
     row = _fig9(w, dyn, row + 2)
@@ -266,7 +262,7 @@ def _simulated_with(w, row, stale_row):
 
 
 def _powertrain_words(dyn) -> str:
-    """The issue-12 powertrain in words, e.g. "a datasheet motor on the front axle"."""
+    """The powertrain in words, e.g. "a datasheet motor on the front axle"."""
     pt = dyn.powertrain
     kinds = {axle: getattr(m, "kind", "table") for axle, m in (("front", pt.front), ("rear", pt.rear))
              if m is not None}
@@ -367,7 +363,8 @@ def _fig9(w, dyn, row):
     return max(row, first + 20)
 
 
-TRACE_COLUMNS = (
+#: The paper's Fig. 8 columns (header, unit, trace field, scale), shared by every trace.
+_PAPER_COLUMNS = (
     # (header, unit, trace field, scale)
     ("Time", "s", "time", 1.0),
     ("Speed", "m/s", "speed", 1.0),
@@ -381,12 +378,12 @@ TRACE_COLUMNS = (
     ("Motor power", "kW", "motor_power", 1e-3),
     ("Battery power", "kW", "battery_power", 1e-3),
     ("Battery current", "A", "battery_current", 1.0),
-    ("Traction limited?", "-", "traction_limited", None),
 )
 
 
-#: The Trace sheet of a datasheet motor on one axle (physics.powertrain_run.PowertrainTrace).
-POWERTRAIN_COLUMNS = TRACE_COLUMNS[:12] + (
+#: The Trace sheet of one driven axle (physics.powertrain_run.PowertrainTrace): the paper's columns and both
+#: normal loads.
+ONE_AXLE_COLUMNS = _PAPER_COLUMNS + (
     ("Front normal load W_f (eq. 18)", "N", "front_normal_load", 1.0),
     ("Rear normal load W_r (eq. 20)", "N", "rear_normal_load", 1.0),
     ("Traction limited?", "-", "traction_limited", None),
@@ -394,7 +391,7 @@ POWERTRAIN_COLUMNS = TRACE_COLUMNS[:12] + (
 )
 
 #: The Trace sheet of a motor per axle: each axle's torque, force, normal load and tyre limit.
-AWD_COLUMNS = TRACE_COLUMNS[:6] + (
+AWD_COLUMNS = _PAPER_COLUMNS[:6] + (
     ("Front motor torque", "N*m", "front_motor_torque", 1.0),
     ("Rear motor torque", "N*m", "rear_motor_torque", 1.0),
     ("Front axle force F_f", "N", "front_force", 1.0),
@@ -415,16 +412,14 @@ AWD_COLUMNS = TRACE_COLUMNS[:6] + (
 
 def trace_columns(dyn) -> tuple:
     """The Trace sheet's columns for this run: (header, unit, trace field, scale or None for a bool)."""
-    if dyn.powertrain is None:
-        return TRACE_COLUMNS
-    return AWD_COLUMNS if dyn.powertrain.axle == "all" else POWERTRAIN_COLUMNS
+    return AWD_COLUMNS if dyn.powertrain.axle == "all" else ONE_AXLE_COLUMNS
 
 
 def _trace(w, dyn):
     b, ws, tr = w.b, w.ws_trace, dyn.trace
     columns = trace_columns(dyn)
     ws.set_column(0, len(columns) - 1, 13)
-    how = "eqs. 17-23" if dyn.powertrain is None else f"eqs. 17-23 with {_powertrain_words(dyn)}"
+    how = f"eqs. 17-23 with {_powertrain_words(dyn)}"
     ws.write_string(3, 0, f"Full-throttle run from rest, sampled every {TRACE_DT} s (Python-computed, "
                     f"{how}).", b.f_name)
     row = 5
