@@ -20,8 +20,12 @@ def awd_forces(si, front, rear):
     rr = si["vehicle_rolling_resistance_coefficient"] * m * g
     L, h, ha = si["vehicle_wheelbase"], si["vehicle_cg_height"], si["vehicle_drag_height"]
     b = L * (1 - si["vehicle_front_weight_fraction"])
-    mu, G, r = si["environment_road_friction_coefficient"], si["drivetrain_gear_ratio"], si["vehicle_wheel_radius"]
-    eg = si.get("drivetrain_gear_efficiency", 1.0)
+    mu, r = si["environment_road_friction_coefficient"], si["vehicle_wheel_radius"]
+    # each axle's reduction gear: its own (front_motor_gear_ratio ...) or the drivetrain's
+    Gf = si.get("front_motor_gear_ratio", si["drivetrain_gear_ratio"])
+    Gr = si.get("rear_motor_gear_ratio", si["drivetrain_gear_ratio"])
+    egf = si.get("front_motor_gear_efficiency", si.get("drivetrain_gear_efficiency", 1.0))
+    egr = si.get("rear_motor_gear_efficiency", si.get("drivetrain_gear_efficiency", 1.0))
     W = m * g
 
     def torque(motor, w):
@@ -30,9 +34,9 @@ def awd_forces(si, front, rear):
         return min(motor.peak_torque, motor.peak_power / w) if w > 0 else motor.peak_torque
 
     def forces(v):
-        w = G * v / r
+        wf, wr = Gf * v / r, Gr * v / r
         D, LA = 0.5 * rho * v * v * cd * A, 0.5 * rho * v * v * cl * A
-        Mf, Mr = eg * G * torque(front, w) / r, eg * G * torque(rear, w) / r
+        Mf, Mr = egf * Gf * torque(front, wf) / r, egr * Gr * torque(rear, wr) / r
         F = 0.0
         for _ in range(200):
             Wr = (D * ha + (F - D - rr) * h - 0.5 * L * LA + W * b * math.cos(th)) / L
@@ -41,12 +45,12 @@ def awd_forces(si, front, rear):
             if abs(Ff + Fr - F) < 1e-12 * max(1.0, F):
                 break
             F = Ff + Fr
-        demand = Ff * v / (eg * front.efficiency) + Fr * v / (eg * rear.efficiency)
+        demand = Ff * v / (egf * front.efficiency) + Fr * v / (egr * rear.efficiency)
         if demand > si["battery_max_power"]:
             Ff, Fr = Ff * si["battery_max_power"] / demand, Fr * si["battery_max_power"] / demand
         F = Ff + Fr
         Wr = (D * ha + (F - D - rr) * h - 0.5 * L * LA + W * b * math.cos(th)) / L
         Wf = W * math.cos(th) - LA - Wr
-        return (F - W * math.sin(th) - D - rr) / m_eff, (Ff, Fr, Wf, Wr, Ff * r / (eg * G), Fr * r / (eg * G))
+        return (F - W * math.sin(th) - D - rr) / m_eff, (Ff, Fr, Wf, Wr, Ff * r / (egf * Gf), Fr * r / (egr * Gr))
 
     return forces

@@ -221,6 +221,30 @@ def test_awd_agrees_with_an_independent_integration(mu, v_from, v_to):
         assert run.traction_limited_share > 0.2
 
 
+@pytest.mark.parametrize("front_ratio, rear_ratio", [(7.0, 11.0), (12.0, 8.5)])
+def test_awd_with_different_front_and_rear_gears_agrees_with_an_independent_integration(front_ratio, rear_ratio):
+    """Each axle with its own reduction gear and gear efficiency: the model against RK4 in time of the
+    test's own force balance (tests/_awd_oracle.py), and each motor turning at its own G_i V / r."""
+    si = awd_car(environment_road_friction_coefficient=0.8, front_motor_gear_ratio=front_ratio,
+                 rear_motor_gear_ratio=rear_ratio, front_motor_gear_efficiency=0.96,
+                 rear_motor_gear_efficiency=0.98)
+    P = pt.Powertrain(front=FRONT, rear=REAR)
+    run = pt.acceleration_runs(si, P, 0.0, SIXTY)
+    assert run.status == pt.REACHED
+    assert abs(run.time - _independent_awd(si, FRONT, REAR, 0.0, SIXTY)) < 1e-6
+    p, _ = pt.parameters(si)
+    st = pt.state(p, P, np.array([10.0, 20.0]))
+    np.testing.assert_allclose(st["front_motor_speed"], front_ratio * np.array([10.0, 20.0]) / si["vehicle_wheel_radius"],
+                               rtol=1e-15)
+    np.testing.assert_allclose(st["rear_motor_speed"], rear_ratio * np.array([10.0, 20.0]) / si["vehicle_wheel_radius"],
+                               rtol=1e-15)
+    # the same ratios given as the drivetrain's when they are equal: the one-ratio vehicle, bit for bit
+    same = awd_car(environment_road_friction_coefficient=0.8, front_motor_gear_ratio=front_ratio,
+                   rear_motor_gear_ratio=front_ratio)
+    one = awd_car(environment_road_friction_coefficient=0.8, drivetrain_gear_ratio=front_ratio)
+    assert pt.acceleration_runs(same, P).time == pt.acceleration_runs(one, P).time
+
+
 # ---------------------------------------------------------------------------
 # Rotating mass, gear efficiency, closed forms
 # ---------------------------------------------------------------------------

@@ -40,11 +40,17 @@ def test_datasheet_and_awd_forms_load_in_si():
 
 
 def test_zero_to_sixty_is_the_shorthand():
+    """Without a list, requirements.zero_to_sixty is the 0-60 mph target of every vehicle: its requirements
+    are the derived block's zero_to_sixty_* (one name each, not also an acceleration_0mph_60mph_* copy)."""
+    from evbook.model.acceleration import powertrain_of
+    from evbook.physics import derive
+
     d = data("bolt_ev")
     del d["requirements"]["acceleration"]
     inp = from_data(d)
-    (t,) = inp.acceleration
-    assert t.name == "acceleration_0mph_60mph_time" and t.within == 7.0 and t.v_to == 26.8224
+    assert inp.acceleration == () and inp.si["requirements_zero_to_sixty"] == 7.0
+    req = derive.required_battery_power(inp.si, powertrain_of(inp))
+    assert req.target == 7.0
 
 
 @pytest.mark.parametrize("change, key, words", [

@@ -281,8 +281,6 @@ def _load_motors(data, inputs: Inputs, lines, err):
     if blocks:
         if not inputs.motors:
             raise err(("motor",), "requirements.acceleration needs a motor")
-        if not inputs.acceleration:             # zero_to_sixty is the shorthand for 0-60 mph
-            inputs.acceleration = (powertrain_inputs.zero_to_sixty_target(inputs.si["requirements_zero_to_sixty"]),)
         inputs.powertrain_blocks = blocks
 
 

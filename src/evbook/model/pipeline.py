@@ -55,7 +55,7 @@ def compute_models(inp, progress=None, no_limit=False) -> Models:
         except ValueError as exc:      # contradictory inputs the loader cannot see alone
             raise InputError("vehicle", str(exc), source=inp.source) from None
         models.derived = derive_requirements(inp.si, powertrain_of(inp))
-    if inp.uses_powertrain:
+    if inp.acceleration:               # requirements.acceleration (requirements.zero_to_sixty: the derived block)
         try:
             models.acceleration = compute_acceleration(inp)
         except ValueError as exc:      # contradictory inputs the loader cannot see alone

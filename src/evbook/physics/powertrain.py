@@ -470,6 +470,13 @@ SI_INPUTS = (
 EXTRA_DEFAULTS = {"drivetrain_gear_efficiency": 1.0, "vehicle_rotating_mass": 0.0,
                   "vehicle_top_speed_limit": math.inf}
 
+#: Per-axle reduction gears of a motor per axle (``front_motor.gear_ratio`` ...): each, when absent,
+#: is the drivetrain's (``drivetrain_gear_ratio``, ``drivetrain_gear_efficiency``).
+AXLE_GEAR_INPUTS = {"front_motor_gear_ratio": "drivetrain_gear_ratio",
+                    "rear_motor_gear_ratio": "drivetrain_gear_ratio",
+                    "front_motor_gear_efficiency": "drivetrain_gear_efficiency",
+                    "rear_motor_gear_efficiency": "drivetrain_gear_efficiency"}
+
 
 @dataclass(frozen=True)
 class Powertrain:
@@ -510,7 +517,8 @@ def parameters(si, **overrides):
     Returns a dict of floats or flat arrays: the SI inputs under short names
     plus ``mass`` (eq. 12), ``rolling_resistance`` (eq. 3), ``cg_to_front_axle``
     b = L (1 - c/L), ``torque_scale``, ``gear_efficiency``, ``rotating_mass``,
-    ``top_speed_limit``.
+    ``top_speed_limit``, and each axle's gear ``front_gear_ratio``, ``rear_gear_ratio``,
+    ``front_gear_efficiency``, ``rear_gear_efficiency`` (the drivetrain's unless the axle has its own).
     """
     # the paper's drag and rolling-resistance coefficients, or the measured vehicle.road_load
     v = {name: si[name] for name in SI_INPUTS + ROAD_LOAD_INPUTS if name in si}
@@ -518,7 +526,11 @@ def parameters(si, **overrides):
         value = si.get(name, default)
         v[name] = default if value is None else value
     v["motor_torque_scale"] = 1.0
+    v.update({name: si[name] for name in AXLE_GEAR_INPUTS if si.get(name) is not None})
     v.update(overrides)
+    for name, fallback in AXLE_GEAR_INPUTS.items():        # an axle's own gear, else the drivetrain's
+        if v.get(name) is None:
+            v[name] = v[fallback]
     arrays = {k: np.asarray(x, dtype=float) for k, x in v.items()}
     shape = np.broadcast_shapes(*(a.shape for a in arrays.values()))
     flat = {k: (np.broadcast_to(a, shape).ravel() if shape else float(a)) for k, a in arrays.items()}
@@ -538,6 +550,8 @@ def parameters(si, **overrides):
         battery_max_power=f["battery_max_power"], battery_voltage=f["battery_voltage"],
         rotating_mass=f["vehicle_rotating_mass"], top_speed_limit=f["vehicle_top_speed_limit"],
         torque_scale=f["motor_torque_scale"],
+        front_gear_ratio=f["front_motor_gear_ratio"], rear_gear_ratio=f["rear_motor_gear_ratio"],
+        front_gear_efficiency=f["front_motor_gear_efficiency"], rear_gear_efficiency=f["rear_motor_gear_efficiency"],
     )
     return p, shape
 
@@ -573,9 +587,11 @@ def state(p, powertrain, speed, full=True):
         smooth piece of the model, for locating kinks).
     """
     speed = np.asarray(speed, dtype=float)
-    G, r, eg = p["gear_ratio"], p["wheel_radius"], p["gear_efficiency"]
-    omega = G * speed / r                                    # omega = G V / r
-    zero = np.zeros(np.broadcast_shapes(speed.shape, np.shape(omega)))
+    r = p["wheel_radius"]
+    G = {"front": p["front_gear_ratio"], "rear": p["rear_gear_ratio"]}          # each axle's reduction
+    eg = {"front": p["front_gear_efficiency"], "rear": p["rear_gear_efficiency"]}
+    omega = {axle: G[axle] * speed / r for axle in G}                          # omega = G V / r
+    zero = np.zeros(np.broadcast_shapes(speed.shape, np.shape(omega["front"]), np.shape(omega["rear"])))
     drag, lift, rolling, grade_f = road_load(p, speed)
     out = {}
     motor_force, cost, eff = {}, {}, {}
@@ -583,10 +599,10 @@ def state(p, powertrain, speed, full=True):
         if motor is None:
             motor_force[name], cost[name], eff[name] = zero, zero, zero + 1.0
             continue
-        torque = motor.max_torque(omega, p["torque_scale"])
-        motor_force[name] = wheel_force(torque, G, eg, r) + zero                  # eq. 21, eta_g
-        eff[name] = motor.efficiency_at(omega) + zero
-        cost[name] = speed / (eg * eff[name])
+        torque = motor.max_torque(omega[name], p["torque_scale"])
+        motor_force[name] = wheel_force(torque, G[name], eg[name], r) + zero      # eq. 21, eta_g
+        eff[name] = motor.efficiency_at(omega[name]) + zero
+        cost[name] = speed / (eg[name] * eff[name])
     if powertrain.front is None or powertrain.rear is None:
         # one driven axle: min(eq. 21, its tyre limit), the single-axle model of evbook.dynamics
         # (axle_forces gives the same, tests/test_powertrain.py; this is its fast path)
@@ -609,14 +625,16 @@ def state(p, powertrain, speed, full=True):
     wf, wr = normal_loads_from_force(p, total, drag, lift)
     front_lim = ((case == 1) | (case == 3)) & ~capped
     rear_lim = (case >= 2) & ~capped
-    torque_f = ff * r / (G * eg)
-    torque_r = fr * r / (G * eg)
-    mech = (torque_f + torque_r) * omega
+    torque_f = ff * r / (G["front"] * eg["front"])
+    torque_r = fr * r / (G["rear"] * eg["rear"])
+    mech = torque_f * omega["front"] + torque_r * omega["rear"]
     battery = cost["front"] * ff + cost["rear"] * fr
+    driven = "rear" if powertrain.rear is not None else "front"
     out.update(
         speed=speed + zero, acceleration=accel, tractive_force=total, front_force=ff, rear_force=fr,
         front_motor_force=motor_force["front"], rear_motor_force=motor_force["rear"],
-        front_normal_load=wf, rear_normal_load=wr, motor_speed=omega + zero,
+        front_normal_load=wf, rear_normal_load=wr, motor_speed=omega[driven] + zero,
+        front_motor_speed=omega["front"] + zero, rear_motor_speed=omega["rear"] + zero,
         front_motor_torque=torque_f, rear_motor_torque=torque_r, motor_torque=torque_f + torque_r,
         motor_power=mech, battery_power=battery, battery_current=battery / p["battery_voltage"],
         front_limited=front_lim, rear_limited=rear_lim, traction_limited=front_lim | rear_lim,
@@ -662,11 +680,12 @@ def _col(x, n):
 
 def motor_limit_speed(p, powertrain, n):
     """Highest vehicle speed at which some motor still turns within its range [m/s]."""
-    G, r = _col(p["gear_ratio"], n), _col(p["wheel_radius"], n)
+    r = _col(p["wheel_radius"], n)
     out = np.zeros(n)
-    for motor in (powertrain.front, powertrain.rear):
+    for axle, motor in (("front", powertrain.front), ("rear", powertrain.rear)):
         if motor is None:
             continue
+        G = _col(p[f"{axle}_gear_ratio"], n)
         top = _col(motor.top_speed, n)
         v = top * r / G
         for _ in range(4):
@@ -681,11 +700,12 @@ def motor_limit_speed(p, powertrain, n):
 def _kinks(p, powertrain, n):
     """Vehicle speeds of every motor's known kinks (base speed, table rows, efficiency
     rows, maximum speed), shape (n, k) [m/s]."""
-    G, r = _col(p["gear_ratio"], n), _col(p["wheel_radius"], n)
+    r = _col(p["wheel_radius"], n)
     cols = []
-    for motor in (powertrain.front, powertrain.rear):
+    for axle, motor in (("front", powertrain.front), ("rear", powertrain.rear)):
         if motor is None:
             continue
+        G = _col(p[f"{axle}_gear_ratio"], n)
         w = np.broadcast_to(motor.kink_speeds(), (n, motor.kink_speeds().shape[1]))
         cols.append(w * (r / G)[:, None])
     return np.concatenate(cols, axis=1)
