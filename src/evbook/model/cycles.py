@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..physics import cycles as cy
+from .acceleration import powertrain_of
 
 #: Inputs the Python-computed trace following depends on (the staleness flag watches these).
 FOLLOWING_INPUTS = (
@@ -81,9 +82,8 @@ def compute(inputs) -> CycleResults:
              + veh.road_load_c * s.cube)
         net = (veh.inertial_mass * (c.speed[-1] ** 2 - c.speed[0] ** 2) / 2 + veh.road_load_a * s.distance.sum()
                + veh.road_load_b * s.square.sum() + veh.road_load_c * s.cube.sum())
-        # the trace following needs the paper's one-motor table on one driven axle (not an AWD/datasheet setup)
-        one_motor = inputs.motor is not None and si["vehicle_driven_axle"] in ("rear", "front")
-        following = cy.trace_following(c, si, inputs.motor) if one_motor else None
+        # the trace following of any powertrain (a motor per driven axle, table or datasheet)
+        following = cy.trace_following(c, si, powertrain_of(inputs)) if inputs.motors else None
         res.rows.append(CycleRow(c, r, following, float(s.square.sum()), float(s.cube.sum()), float(net),
                                  float(np.abs(e).sum()), e / s.step,
                                  spec if isinstance(spec, str) else str(spec.get("source") or c.source)))

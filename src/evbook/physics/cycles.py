@@ -67,8 +67,7 @@ import numpy as np
 
 from ..io.cycle_data import Cycle  # noqa: F401  (re-exported: the trace the functions here take)
 from . import coastdown
-from .dynamics import (available_motor_torque, cg_to_front_axle, motor_max_torque, motor_speed,
-                       motor_table_arrays, traction_limit_front, traction_limit_rear)
+from . import powertrain as pt
 from .energy import total_mass
 from .roadload import aerodynamic_drag, aerodynamic_lift, rolling_resistance_force
 
@@ -606,28 +605,20 @@ class TraceFollowing:
     worst_ratio: float = 0.0     # max demanded / available force over the trace [-]
 
 
-def _force_limits(speed, si, motor, auxiliary_power):
-    """Motor (table), battery and traction force limits at vehicle speeds [N]."""
-    g = si["environment_gravity"]
-    m = total_mass(si["vehicle_mass"], si["battery_mass"])
-    G, r = si["drivetrain_gear_ratio"], si["vehicle_wheel_radius"]
-    cs, ct, ce = motor_table_arrays(motor)
-    omega = motor_speed(speed, G, r)
-    eta_g = si.get("drivetrain_gear_efficiency", 1.0)         # optional gear efficiency (issue 12); 1 = eq. 21
-    table = eta_g * G * motor_max_torque(omega, cs, ct) / r
-    power = max(si["battery_max_power"] - auxiliary_power, 0.0)
-    with_battery = eta_g * G * available_motor_torque(omega, cs, ct, ce, power) / r
-    rho, area = si["environment_air_density"], si["vehicle_frontal_area"]
-    drag = coastdown.speed_dependent_force(si, speed)             # eq. 2 D_A (or measured B v + C v^2)
-    lift = aerodynamic_lift(rho, speed, si["vehicle_lift_coefficient"], area)
-    rx = coastdown.rolling_resistance(si, m)                        # eq. 3 R_x (or measured A m / m_test)
-    L = si["vehicle_wheelbase"]
-    b_cg = cg_to_front_axle(L, si["vehicle_front_weight_fraction"])
-    fn = traction_limit_rear if si["vehicle_driven_axle"] == "rear" else traction_limit_front
-    traction = fn(si["environment_road_friction_coefficient"], m, g, 0.0, drag, lift, rx, L, b_cg,
-                  si["vehicle_cg_height"], si["vehicle_drag_height"])
-    over_speed = omega > cs[-1]
-    return table, with_battery, traction, over_speed
+def _force_limits(speed, si, powertrain, auxiliary_power):
+    """What the powertrain can deliver at vehicle speeds on the flat [N]: the motors through their gears,
+    and that capped by the battery (less the auxiliary load) and the tyres; and which limit binds.
+
+    The one powertrain model (:func:`evbook.physics.powertrain.state`: eqs. 21-23 per driven axle,
+    the battery shared), at full throttle with zero grade."""
+    p, _ = pt.parameters(si, environment_grade=0.0,
+                         battery_max_power=max(si["battery_max_power"] - auxiliary_power, 0.0))
+    st = pt.state(p, powertrain, np.asarray(speed, dtype=float))
+    motors = st["front_motor_force"] + st["rear_motor_force"]
+    over_speed = np.all([st[f"{axle}_motor_speed"] > m.top_speed
+                         for axle, m in (("front", powertrain.front), ("rear", powertrain.rear)) if m is not None],
+                        axis=0)
+    return motors, st["tractive_force"], st["traction_limited"], st["capped"], over_speed
 
 
 def trace_following(cycle: Cycle, si: dict, motor, rtol: float = 1e-9) -> TraceFollowing:
@@ -638,8 +629,8 @@ def trace_following(cycle: Cycle, si: dict, motor, rtol: float = 1e-9) -> TraceF
     cycle : Cycle
     si : dict
         SI inputs (:attr:`evbook.inputs.Inputs.si`).
-    motor : MotorCurve
-        The motor table (eq. 21's torque curve).
+    motor : a Powertrain, or one motor (table or datasheet) on ``si["vehicle_driven_axle"]``
+        (:func:`evbook.physics.powertrain.as_powertrain`).
     rtol : float
         Relative tolerance of the comparison.
 
@@ -651,13 +642,14 @@ def trace_following(cycle: Cycle, si: dict, motor, rtol: float = 1e-9) -> TraceF
     Notes
     -----
     In step i the demanded force F(v, a_i) (eq. 17, :func:`tractive_force`)
-    must not exceed, at every speed of the step, (1) the motor table through
-    the gear, eta_g G T_max(omega)/r (eq. 21; eta_g = drivetrain.gear_efficiency, 1 when absent), (2) the battery's power limit less
-    the auxiliary load, G (P_b,max - P_aux) eff(omega) / (omega r), and (3) the
-    traction limit of eq. 23 (or its front-drive analogue) at that speed; and
-    the motor speed must stay within its table. The speeds checked are both
-    ends and the middle of the step and every motor-table breakpoint inside it
-    (the demand is increasing and convex in v, the limits piecewise smooth).
+    must not exceed, at every speed of the step, what the powertrain delivers at
+    full throttle (:func:`evbook.physics.powertrain.state`): each motor's curve
+    through its gear, eta_g G T_max(omega)/r (eq. 21), the battery's power limit
+    less the auxiliary load shared by the motors, and each axle's tyre limit
+    (eq. 23, its front-drive analogue or the all-wheel-drive rule); and some
+    motor must still turn within its speed limit. The speeds checked are both
+    ends and the middle of the step and every kink of the motors' curves inside
+    it (the demand is increasing and convex in v, the limits piecewise smooth).
     Braking steps (F <= 0) are left to the friction brakes. The traction limit
     is eq. 23 as printed: the rotating mass's small effect on the load
     transfer is neglected.
@@ -667,10 +659,11 @@ def trace_following(cycle: Cycle, si: dict, motor, rtol: float = 1e-9) -> TraceF
     h = np.diff(t)
     acc = np.diff(v) / h
     v0, v1 = v[:-1], v[1:]
-    cs = motor_table_arrays(motor)[0]
-    bps = cs * si["vehicle_wheel_radius"] / si["drivetrain_gear_ratio"]
+    powertrain = pt.as_powertrain(si, motor)
+    p, _ = pt.parameters(si)
+    bps = np.unique(pt.kinks(p, powertrain, 1)[0])
     lo, hi = np.minimum(v0, v1), np.maximum(v0, v1)
-    probes = [v0, v1, (v0 + v1) / 2.0] + [np.clip(np.full_like(v0, s), lo, hi) for s in bps[1:-1]]
+    probes = [v0, v1, (v0 + v1) / 2.0] + [np.clip(np.full_like(v0, s), lo, hi) for s in bps if s > 0]
     n = v0.size
     missed = np.zeros(n, dtype=bool)
     worst = np.zeros(n)
@@ -679,8 +672,7 @@ def trace_following(cycle: Cycle, si: dict, motor, rtol: float = 1e-9) -> TraceF
     for speed in probes:
         demand = tractive_force(speed, acc, veh.inertial_mass, veh.road_load_a, veh.road_load_b,
                                 veh.road_load_c)
-        table, battery, traction, over_speed = _force_limits(speed, si, motor, veh.auxiliary_power)
-        limit = np.minimum(battery, traction)
+        table, limit, traction, battery, over_speed = _force_limits(speed, si, powertrain, veh.auxiliary_power)
         pulling = demand > 0
         bad = pulling & ((demand > limit * (1 + rtol) + 1e-9) | over_speed)
         short = np.where(pulling, demand - limit, -np.inf)
@@ -689,8 +681,7 @@ def trace_following(cycle: Cycle, si: dict, motor, rtol: float = 1e-9) -> TraceF
                          np.where(pulling, np.inf, 0.0))
         ratio = np.maximum(ratio, r)
         this_kind = np.where(over_speed, "motor speed",
-                             np.where(traction < battery, "traction",
-                                      np.where(battery < table, "battery", "motor")))
+                             np.where(traction, "traction", np.where(battery, "battery", "motor")))
         newer = bad & (~missed | (short > worst))
         kind = np.where(newer, this_kind, kind)
         worst = np.where(newer, short, worst)

@@ -85,15 +85,9 @@ GEAR_SAMPLES = 12
 # The vehicle model: one powertrain, forces at a speed and grade
 # ---------------------------------------------------------------------------
 def powertrain_of(si, motor) -> pt.Powertrain:
-    """The :class:`~evbook.physics.powertrain.Powertrain` of ``motor``.
-
-    ``motor`` is a Powertrain already, or one motor (a table
-    :class:`evbook.io.inputs.MotorCurve`, a datasheet, or their physics forms)
-    on ``si["vehicle_driven_axle"]``.
-    """
-    if isinstance(motor, pt.Powertrain):
-        return pt.Powertrain(front=pt.as_motor(motor.front), rear=pt.as_motor(motor.rear))
-    return pt.Powertrain.single(si["vehicle_driven_axle"], motor)
+    """The :class:`~evbook.physics.powertrain.Powertrain` of ``motor`` (a Powertrain already, or one motor
+    on ``si["vehicle_driven_axle"]``: :func:`evbook.physics.powertrain.as_powertrain`)."""
+    return pt.as_powertrain(si, motor)
 
 
 def _motors(powertrain):

@@ -189,6 +189,14 @@ class TableMotor:
         return self
 
 
+def as_powertrain(si, motor):
+    """A :class:`Powertrain`: ``motor`` itself when it is one, else that one motor (table or datasheet, in its
+    input or physics form) on ``si["vehicle_driven_axle"]``."""
+    if isinstance(motor, Powertrain):
+        return Powertrain(front=as_motor(motor.front), rear=as_motor(motor.rear))
+    return Powertrain.single(si["vehicle_driven_axle"], motor)
+
+
 def as_motor(motor):
     """A :class:`DatasheetMotor` or :class:`TableMotor`: a motor table
     (:class:`evbook.io.inputs.MotorCurve`) becomes a TableMotor, a datasheet from the
@@ -697,7 +705,7 @@ def motor_limit_speed(p, powertrain, n):
     return out
 
 
-def _kinks(p, powertrain, n):
+def kinks(p, powertrain, n):
     """Vehicle speeds of every motor's known kinks (base speed, table rows, efficiency
     rows, maximum speed), shape (n, k) [m/s]."""
     r = _col(p["wheel_radius"], n)
@@ -836,8 +844,8 @@ def acceleration_runs(si, powertrain, v_from=0.0, v_to=26.8224, *, tol=TOL, max_
     moving = (a_start > 0) & (v_hi > v_from)
 
     # pieces between the known kinks
-    kinks = np.clip(_kinks(p, powertrain, n), v_from, v_hi[:, None])
-    edges = np.sort(np.concatenate([np.full((n, 1), float(v_from)), kinks, v_hi[:, None]], axis=1), axis=1)
+    known = np.clip(kinks(p, powertrain, n), v_from, v_hi[:, None])
+    edges = np.sort(np.concatenate([np.full((n, 1), float(v_from)), known, v_hi[:, None]], axis=1), axis=1)
     lo_all, hi_all = edges[:, :-1], edges[:, 1:]
     keep = (hi_all > lo_all) & moving[:, None]
     point = np.broadcast_to(all_idx[:, None], keep.shape)[keep]
