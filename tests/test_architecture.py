@@ -119,7 +119,7 @@ def violations(graph) -> list:
 
 def test_layers_import_one_way_without_cycles_or_hidden_imports():
     graph = import_graph()
-    assert len(graph) >= 25 and {"evbook.io.loader", "evbook.physics.grid", "evbook.workbook.writer"} <= set(graph)
+    assert len(graph) >= 25 and {"evbook.io.loader", "evbook.physics.powertrain", "evbook.workbook.writer"} <= set(graph)
     assert sum(len(e) for e in graph.values()) > 50          # the parser does see the imports
     assert violations(graph) == []
 

@@ -18,7 +18,7 @@ import pytest
 from numpy.testing import assert_allclose
 
 from evbook.physics import derive
-from evbook.physics.dynamics import simulate_zero_to_sixty
+from _time_oracle import simulate_zero_to_sixty
 from evbook.io.loader import load
 from vehicles import flat_motor
 

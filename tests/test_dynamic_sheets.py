@@ -8,7 +8,7 @@ import openpyxl
 import pytest
 from click.testing import CliRunner
 
-from evbook.physics import dynamics
+import _time_oracle as dynamics
 from evbook.io import loader as inputs_mod
 from evbook.cli import main
 from evbook.verify.engines import defined_names

@@ -18,8 +18,8 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from evbook.physics import dynamics
-from evbook.physics.dynamics import (
+import _time_oracle as dynamics
+from _time_oracle import (
     SIXTY_MPH,
     ZeroToSixtyResult,
     acceleration,
@@ -461,7 +461,7 @@ def test_horizon_too_short(f150):
 def test_solver_failure_raises_simulation_error(f150, monkeypatch):
     """A right-hand side that turns NaN: every error estimate is NaN, the step shrinks below the spacing of
     floats and the integrator gives up; the run says so as a SimulationError (one line for the CLI)."""
-    from evbook.physics import solvers
+    import _dp5 as solvers
 
     real = solvers.dormand_prince
 

@@ -21,7 +21,7 @@ from evbook.cli import main
 from evbook.io.loader import load
 from evbook.model.acceleration import powertrain_of
 from evbook.physics import powertrain as pt
-from evbook.physics.dynamics import simulate_zero_to_sixty
+from _time_oracle import simulate_zero_to_sixty
 from evbook.physics.steady import steady_state
 
 from vehicles import ROOT, TEMPLATE

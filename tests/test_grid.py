@@ -1,8 +1,9 @@
-"""Vectorised 0-60 mph grid (evbook.grid) against the solve_ivp model and closed forms.
+"""The 0-60 mph grid (evbook.physics.powertrain.zero_to_sixty_grid) against an integration in time and closed forms.
 
-The reference is :func:`evbook.physics.dynamics.simulate_zero_to_sixty`, one run per
-sampled point; the closed forms are worked out here (t = m V / F for a
-constant force). Exact conversions: 60 mph = 26.8224 m/s.
+The reference is the tests' own Dormand-Prince integration in time
+(``tests/_time_oracle.simulate_zero_to_sixty``), one run per sampled point;
+the closed forms are worked out here (t = m V / F for a constant force).
+Exact conversions: 60 mph = 26.8224 m/s.
 """
 
 import dataclasses
@@ -12,19 +13,18 @@ import numpy as np
 import pytest
 from numpy.testing import assert_allclose
 
-from evbook.physics import grid
-from evbook.physics.dynamics import simulate_zero_to_sixty
-from evbook.physics.grid import (
+from _time_oracle import simulate_zero_to_sixty
+from evbook.io.inputs import GRID_INPUTS, MotorCurve
+from evbook.physics import powertrain as grid
+from evbook.physics.powertrain import (
     CANNOT_START,
-    GRID_INPUTS,
     MOTOR_SPEED_LIMIT,
     REACHED,
-    RULES,
     STALLS,
     TOO_SLOW,
     zero_to_sixty_grid,
 )
-from evbook.io.inputs import MotorCurve
+from evbook.physics.quadrature import RULES
 from evbook.io.loader import load
 from vehicles import bare, flat_motor
 
@@ -187,66 +187,10 @@ def test_two_cap_switches_in_one_table_segment(f150):
     res = zero_to_sixty_grid(si, motor, battery_max_power=power)
     for k, p in enumerate(power):
         run = simulate_zero_to_sixty(dict(si, battery_max_power=p), motor, rtol=1e-10, atol=1e-10)
-        assert abs(res.time_to_60[k] - run.time_to_60) <= 2e-8            # solve_ivp's error: ~3e-9 s
-
-
-def test_polynomial_forms_behind_the_switch_search(f150):
-    # The search for switches and stalls relies on these forms of the physics
-    # (see evbook.grid): omega (T - P eff / omega) quadratic in a table segment;
-    # V (F_power - F_limit) and V a(V) cubic where the cap binds or not throughout.
-    si, motor = f150
-    q, _, _, _, curve, _ = grid._parameters(dict(si, battery_max_power=60e3), motor, {})
-    q = grid._derived(q)
-    model = grid._Model("rear", curve)
-    rows = curve[0] * si["vehicle_wheel_radius"] / si["drivetrain_gear_ratio"]
-
-    def residual(v, values, degree):
-        fit = np.polyval(np.polyfit(v, values, degree), v)
-        return np.max(np.abs(fit - values)) / np.max(np.abs(values))
-
-    # 60 kW caps the torque from 5.24 m/s on (omega T / eff = 60 kW at 1430 rpm):
-    # segment 0 (0-1000 rpm) is uncapped, 1 holds the switch, 2 and 3 are capped;
-    # no traction limit (mu = 0.95, G = 10).
-    pure = []
-    for k in range(4):                                       # four table segments
-        v = np.linspace(rows[k] + 1e-3, rows[k + 1] - 1e-3, 9)
-        st = model.state(v, q, margins=True)
-        assert not st["traction_limited"].any()
-        # quadratic fits to ~1e-16 relative; 1e-12 leaves room for round-off in polyfit
-        assert residual(v, v * model.margin(v, q, "cap_margin"), 2) < 1e-12
-        capped = st["cap_margin"] > 0
-        if capped.all() or not capped.any():                 # cap-pure: cubic forms
-            pure.append(k)
-            assert residual(v, v * st["traction_margin"], 3) < 1e-12
-            assert residual(v, v * st["acceleration"], 3) < 1e-12
-    assert pure == [0, 2, 3]
-
-
-def test_cubic_form_when_traction_limited(f150):
-    # V a(V) = V (F_limit - D_A - R_x) / m: a cubic (F_limit = l0 + l2 V^2).
-    si, motor = f150
-    q, _, _, _, curve, _ = grid._parameters(dict(si, environment_road_friction_coefficient=0.4), motor, {})
-    q = grid._derived(q)
-    v = np.linspace(0.5, 3.5, 9)
-    st = grid._Model("rear", curve).state(v, q)
-    assert st["traction_limited"].all()
-    fit = np.polyval(np.polyfit(v, v * st["acceleration"], 3), v)
-    assert np.max(np.abs(fit - v * st["acceleration"])) < 1e-12 * np.max(np.abs(v * st["acceleration"]))
-
-
-def test_dips_to_zero_between_nodes():
-    # A stub model whose V a(V) is a cubic that dips below zero between the nodes
-    # of the 7-point rule on [0, 2]: a(V) = ((V - 1.2)^2 - 0.001) (V + 3) / V.
-    class Stub:
-        def state(self, v, p):
-            return {"acceleration": ((v - 1.2) ** 2 - 0.001) * (v + 3.0) / v}
-
-    nodes = RULES["gk7"][0]
-    mid, half = np.array([1.0, 3.0]), np.array([1.0, 1.0])
-    speeds = mid[:, None] + half[:, None] * nodes[None, :]
-    accel = Stub().state(speeds, None)["acceleration"]
-    assert np.all(accel[0] > 0)                              # every node of [0, 2] misses the dip
-    assert list(grid._dips_to_zero(Stub(), None, speeds, accel, mid, half, nodes)) == [True, False]
+        # the integration in time is within ~3e-9 s; the quadrature in speed finds mode changes on 9
+        # samples per piece, and where both switches fall between two samples its adaptive halving
+        # takes the kinks to ~3e-8 s (4e-9 of the run)
+        assert abs(res.time_to_60[k] - run.time_to_60) <= 1e-7
 
 
 # =============================================================================
@@ -342,15 +286,14 @@ def test_kronrod_rules_are_exact_for_polynomials(rule):
     assert abs(kronrod @ nodes ** (k_degree + 1) - 2 / (k_degree + 2)) > 1e-6
 
 
-def test_rules_and_settings_agree(f150):
-    # gk7 and gk15, a tight tolerance, small chunks: all at round-off.
+def test_tolerance_setting_agrees(f150):
+    # the default tolerance against a tight one: at round-off.
     si, motor = f150
     axes = dict(battery_mass=MASSES[::9, None], drivetrain_gear_ratio=GEARS[None, ::9])
     base = zero_to_sixty_grid(si, motor, **axes)
-    for kwargs in (dict(rule="gk15"), dict(chunk_size=7), dict(tol=1e-10)):
-        other = zero_to_sixty_grid(si, motor, **axes, **kwargs)
-        assert_allclose(other.time_to_60, base.time_to_60, rtol=1e-12)
-        assert np.array_equal(other.status, base.status)
+    other = zero_to_sixty_grid(si, motor, **axes, tol=1e-12)
+    assert_allclose(other.time_to_60, base.time_to_60, rtol=1e-10)
+    assert np.array_equal(other.status, base.status)
     assert np.nanmax(base.error_estimate) < grid.TOL
 
 
@@ -438,11 +381,11 @@ def test_rear_drive_with_wheelbase_below_mu_h_at_some_point(f150):
 
 def test_contradictory_arguments(f150):
     si, motor = f150
-    with pytest.raises(ValueError, match="vehicle_driven_axle"):
+    with pytest.raises(ValueError, match="driven axle"):
         zero_to_sixty_grid(dict(si, vehicle_driven_axle="both"), motor)
     bad = MotorCurve("rad/s", "N*m", 1.0, 1.0, ((10.0, 300.0, 0.9), (500.0, 300.0, 0.9)))
     with pytest.raises(ValueError, match="motor table"):
         zero_to_sixty_grid(si, bad)
-    for kwargs in (dict(max_time=0.0), dict(tol=0.0), dict(rule="gk21"), dict(chunk_size=0)):
+    for kwargs in (dict(max_time=0.0), dict(tol=0.0)):
         with pytest.raises(ValueError):
             zero_to_sixty_grid(si, motor, **kwargs)

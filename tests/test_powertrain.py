@@ -14,8 +14,9 @@ import numpy as np
 import pytest
 
 from evbook.physics import powertrain as pt
-from evbook.physics.dynamics import simulate_zero_to_sixty, traction_limit_front, traction_limit_rear
-from evbook.physics.grid import zero_to_sixty_grid
+from _time_oracle import simulate_zero_to_sixty
+from evbook.physics.dynamics import traction_limit_front, traction_limit_rear
+from evbook.physics.powertrain import zero_to_sixty_grid
 from evbook.io.loader import load
 
 from _awd_oracle import awd_forces
@@ -377,9 +378,8 @@ def test_paper_engines_honour_rotating_mass_gear_efficiency_and_limiter(f150, ax
     lim = dict(si, vehicle_top_speed_limit=25.0)
     run = simulate_zero_to_sixty(lim, motor)
     assert not run.reached and "speed limiter" in run.reason and run.top_speed == 25.0
-    from evbook.physics import grid as grid_mod
 
-    assert int(zero_to_sixty_grid(lim, motor).status) == grid_mod.SPEED_LIMITER
+    assert int(zero_to_sixty_grid(lim, motor).status) == pt.SPEED_LIMITER
 
 
 def test_paper_engines_closed_form_with_rotating_mass(f150):

@@ -25,7 +25,7 @@ from click.testing import CliRunner
 from evbook.cli import main
 from evbook.io.loader import load
 from evbook.physics import powertrain as pt
-from evbook.physics.dynamics import simulate_zero_to_sixty
+from _time_oracle import simulate_zero_to_sixty
 from evbook.physics.powertrain_run import zero_to_sixty
 from evbook.verify.engines import defined_names
 

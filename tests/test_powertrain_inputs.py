@@ -123,7 +123,7 @@ def test_limiter_sets_top_speed_in_the_workbook(tmp_path):
 
 def test_paper_vehicle_with_rotating_mass_gear_loss_and_limiter(tmp_path):
     """The F-150 (motor table) keeps its Dynamic sheet; the run honours the new keys and watches them."""
-    from evbook.physics.dynamics import simulate_zero_to_sixty
+    from _time_oracle import simulate_zero_to_sixty
 
     d = yaml.safe_load((ROOT / "templates" / "f150.yaml").read_text())
     d["vehicle"].update(rotating_mass="60 kg", top_speed_limit="150 km/h")

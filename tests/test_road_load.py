@@ -22,7 +22,8 @@ from click.testing import CliRunner
 from _lo import require_libreoffice
 from evbook.cli import main
 from evbook.io import loader
-from evbook.physics import derive, dynamics, steady
+import _time_oracle as dynamics
+from evbook.physics import derive, steady
 from evbook.verify.engines import (FormulasModel, cached_values, defined_names, recalculate_formulas,
                                    recalculate_libreoffice)
 from evbook.workbook.build import build_workbook
@@ -381,7 +382,7 @@ def test_export_and_rebuild_keep_the_road_load(tmp_path):
 @pytest.mark.parametrize("name,other", [("vehicle_road_load_a", 60.0), ("vehicle_road_load_b", 8.0),
                                         ("vehicle_road_load_c", 1.4), ("vehicle_road_load_test_mass", 1500.0)])
 def test_grid_overrides_of_the_measured_road_load_match_single_runs(name, other):
-    from evbook.physics.grid import zero_to_sixty_grid
+    from evbook.physics.powertrain import zero_to_sixty_grid
 
     inp = loader.load(EPA)
     # a high gear on a slippery road: partly traction limited, so the B V term enters eq. 23 too

@@ -1,7 +1,8 @@
-"""evbook.physics.solvers against scipy (an independent implementation of the same algorithms) and closed forms.
+"""evbook.physics.solvers.brentq and the tests' Dormand-Prince (tests/_dp5.py) against scipy (an independent
+implementation of the same algorithms) and closed forms.
 
-The 0-60 mph model integrates with :func:`evbook.physics.solvers.dormand_prince`
-and finds roots with :func:`evbook.physics.solvers.brentq`, written for Python
+The tests' integration in time (tests/_time_oracle.py) uses :func:`_dp5.dormand_prince`;
+the derived requirements find roots with :func:`evbook.physics.solvers.brentq`, written for Python
 floats so that a build does not import ``scipy.integrate``. They follow the
 algorithms of ``scipy.integrate.solve_ivp(method="RK45")`` and
 ``scipy.optimize.brentq``; these tests hold them to scipy's results and to
@@ -18,8 +19,9 @@ import pytest
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq as scipy_brentq
 
-from evbook.physics import dynamics
-from evbook.physics.solvers import EPS, NoSignChange, NotConverged, brentq, dormand_prince
+import _time_oracle as dynamics
+from _dp5 import dormand_prince
+from evbook.physics.solvers import EPS, NoSignChange, NotConverged, brentq
 
 ROOTS = [
     (lambda x: x ** 3 - 2 * x - 5, 2.0, 3.0),                 # Wallis' cubic
@@ -129,7 +131,7 @@ def test_zero_to_sixty_as_with_scipy_solve_ivp(monkeypatch):
         inp = from_data(variant(**changes))
         ours = dynamics.simulate_zero_to_sixty(inp.si, inp.motor)
         with monkeypatch.context() as m:
-            m.setattr(dynamics.solvers, "dormand_prince", scipy_integrator)
+            m.setattr(dynamics._dp5, "dormand_prince", scipy_integrator)
             ref = dynamics.simulate_zero_to_sixty(inp.si, inp.motor)
         assert ours.reached == ref.reached, changes
         if ours.reached:

@@ -8,7 +8,8 @@ import numpy as np
 import openpyxl
 import pytest
 
-from evbook.physics import dynamics, steady as model
+import _time_oracle as dynamics
+from evbook.physics import steady as model
 from evbook.io import loader as inputs_mod
 from evbook.verify.engines import defined_names
 from evbook.errors import InputError

@@ -15,7 +15,7 @@ from .model.dynamic import TRACE_DT, ZeroToSixty
 from .physics.powertrain_run import zero_to_sixty as powertrain_zero_to_sixty
 from .model.results import SteadyState, steady_state_result
 from .physics.derive import DerivedRequirements, derive_requirements
-from .physics.grid import GridResult, zero_to_sixty_grid
+from .physics.powertrain import GridResult, zero_to_sixty_grid
 from .verify.check import CheckReport, check_workbook as _check_workbook
 from .workbook.build import BuildReport
 from .workbook.build import build_workbook as _build_workbook
@@ -76,14 +76,14 @@ def grid(inputs: Inputs, **overrides) -> GridResult:
     each other: e.g. ``grid(inputs, battery_mass=m[:, None],
     drivetrain_gear_ratio=g[None, :])`` with ``m`` in kg and ``g`` [-];
     ``motor_torque_scale`` [-] scales the motor's torque curve. Returns a
-    :class:`evbook.physics.grid.GridResult` of arrays of the broadcast shape:
+    :class:`evbook.physics.powertrain.GridResult` of arrays of the broadcast shape:
     ``time_to_60`` [s] (NaN where not reached), ``peak_battery_power`` [W],
     ``peak_battery_current`` [A], ``distance`` [m], ``traction_limited_share``
     [-]; ``to_pandas()`` gives one row per point (units in ``attrs["units"]``).
     """
-    if inputs.motor is None:
+    if not inputs.motors:
         raise ValueError("the 0-60 mph grid needs the motor section of the vehicle file")
-    return zero_to_sixty_grid(inputs.si, inputs.motor, **overrides)
+    return zero_to_sixty_grid(inputs.si, powertrain_of(inputs), **overrides)
 
 
 def derive(inputs: Inputs) -> DerivedRequirements:

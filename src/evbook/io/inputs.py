@@ -192,7 +192,7 @@ STUDY_FIELDS += (
 )
 
 #: Scalar SI inputs of the dynamic model that a grid may vary
-#: (:func:`evbook.physics.grid.zero_to_sixty_grid`) and a dynamic study may sweep (names of
+#: (:func:`evbook.physics.powertrain.zero_to_sixty_grid`) and a dynamic study may sweep (names of
 #: :attr:`Inputs.si`).
 GRID_INPUTS = (
     "vehicle_mass", "battery_mass", "battery_max_power", "battery_voltage", "drivetrain_gear_ratio",
@@ -408,7 +408,7 @@ def check_bounds(f: Field, si, shown, path, err):
 def rear_drive_possible(wheelbase, friction_coefficient, cg_height):
     """Whether a driven rear axle slips before the front wheels lift: wheelbase > mu h (paper eq. 23).
 
-    The rule of the loader, :mod:`evbook.physics.dynamics` and :mod:`evbook.physics.grid` (one place).
+    The rule of the loader and of :func:`evbook.physics.powertrain.zero_to_sixty_grid` (one place).
 
     Parameters
     ----------

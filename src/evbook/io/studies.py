@@ -15,7 +15,7 @@ Declared in the input file under ``studies``::
 Steady-state outputs stay **live formulas** (the formula chain inlined by
 :mod:`evbook.workbook.expand`, the swept inputs replaced by the axis cells); dynamic
 outputs are computed in Python, all design points at once
-(:func:`evbook.physics.grid.zero_to_sixty_grid`, run by
+(:func:`evbook.physics.powertrain.acceleration_runs`, run by
 :mod:`evbook.model.studies`). The axes are layout: they follow the input file
 (rebuild to change them). This module only parses and validates the spec; it
 imports no physics.

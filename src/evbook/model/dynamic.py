@@ -32,7 +32,7 @@ DYNAMIC_INPUTS = (
     "battery_voltage", "drivetrain_gear_ratio", "studies_fig9_battery_mass_min", "studies_fig9_battery_mass_max",
     # the derived requirements (root finding on the dynamic model) depend on these too
     "requirements_zero_to_sixty", "requirements_cruise_speed", "requirements_grade_speed", "requirements_grade",
-    # optional (issue 12): watched only when the file gives them
+    # optional: watched only when the file gives them
     "vehicle_rotating_mass", "drivetrain_gear_efficiency", "vehicle_top_speed_limit",
 )
 

@@ -246,7 +246,7 @@ REQUIREMENT_FORMULAS = {o.name: o.formula for o in OUTPUTS}
 BY_NAME = {e.name: e for e in EQUATIONS}
 
 
-#: What the sheets say where the range model would be, in a dynamics-only study (issue 12 item 6).
+#: What the sheets say where the range model would be, in a dynamics-only study.
 NO_RANGE_WORDS = ("Not computed: no range inputs (battery.specific_energy, requirements.range, "
                   "requirements.range_speed and requirements.average_grade are not given: a dynamics-only study). "
                   "Add all four to the input file for the range model (eqs. 6-16).")

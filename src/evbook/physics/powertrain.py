@@ -1,10 +1,14 @@
-"""Powertrains beyond the paper's single motor (issue 12).
+"""The vehicle model of the dynamic requirements (paper Section III, eqs. 17-23), for every powertrain.
 
-The paper's dynamic model (Sec. III, eqs. 17-23) drives one axle with one
-motor given as a torque table. This module adds, as small pure functions and
-a vectorised integrator:
+The paper's dynamic model drives one axle with one motor given as a torque
+table. This module is that model and its generalisation, as small pure
+functions and one vectorised integrator (every full-throttle run of evbook:
+the 0-60 run, acceleration targets, grids and studies, the derived
+requirements' searches):
 
-- the **datasheet motor** (peak torque, peak power, maximum speed, an
+- the paper's **motor table** (:class:`TableMotor`, torque linear between rows)
+  or a **datasheet motor**
+  (peak torque, peak power, maximum speed, an
   efficiency constant or a small table over speed): the exact constant-torque /
   constant-power curve ``T(omega) = min(T_peak, P_peak / omega)`` up to the
   maximum speed, a hyperbola rather than table rows (:class:`DatasheetMotor`);
@@ -12,8 +16,8 @@ a vectorised integrator:
   and its own traction limit with the weight transfer of eqs. 18-20, the
   battery power shared (:func:`axle_forces`, derived in its docstring like
   eq. 23);
-- **gear efficiency** eta_g multiplying the motor torque at the wheel
-  (eq. 21 becomes F = eta_g G T / r);
+- a **reduction gear per axle**, G and its efficiency eta_g (the drivetrain's
+  unless the axle has its own): eq. 21 becomes F = eta_g G T / r;
 - **rotating mass** m_rot (wheels, driveline, rotor as an equivalent
   translational mass J/r^2) in the inertia term of eq. 17 only;
 - a **speed limiter** V_lim separate from the motor's maximum speed;
@@ -21,9 +25,9 @@ a vectorised integrator:
   integrated as t = integral dV / a(V) (:func:`acceleration_runs`), for one
   design or ten thousand at once.
 
-With one motor, eta_g = 1, m_rot = 0 and no limiter every formula reduces to
-:mod:`evbook.physics.dynamics` (the tests check it); vehicles that use none of these
-keys keep being simulated by :mod:`evbook.physics.dynamics` and :mod:`evbook.physics.grid`.
+With one motor, eta_g = 1, m_rot = 0 and no limiter every formula is the
+paper's (the tests check it against their own integration in time,
+``tests/_time_oracle.py``, and closed forms).
 
 Units: SI throughout (m, s, kg, N, N*m, rad/s, W). Every function works
 elementwise on numpy arrays.
@@ -38,13 +42,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
+from difflib import get_close_matches
 
 import numpy as np
 
 from .dynamics import cg_to_front_axle, traction_limit_front, traction_limit_rear
 from .energy import total_mass
-from .grid import RULES, _cut
-from ..io.inputs import ROAD_LOAD_INPUTS
+from .quadrature import RULES, cut_intervals
+from ..io.inputs import FIELDS, GRID_INPUTS, ROAD_LOAD_INPUTS, describe_bounds, rear_drive_possible
 from . import coastdown
 from .roadload import aerodynamic_lift, grade_force
 
@@ -164,9 +169,15 @@ class TableMotor:
 
     @classmethod
     def from_curve(cls, curve):
-        """From an :class:`evbook.io.inputs.MotorCurve`."""
-        return cls(np.asarray(curve.speed, dtype=float), np.asarray(curve.torque, dtype=float),
-                   np.asarray(curve.efficiency, dtype=float), getattr(curve, "description", None))
+        """From an :class:`evbook.io.inputs.MotorCurve`; ValueError unless the speeds increase from 0 and
+        every speed has one torque and one efficiency."""
+        speed, torque = np.asarray(curve.speed, dtype=float), np.asarray(curve.torque, dtype=float)
+        eff = np.asarray(curve.efficiency, dtype=float)
+        if not (speed.ndim == 1 and speed.size >= 2 and speed.shape == torque.shape == eff.shape
+                and np.all(np.diff(speed) > 0) and speed[0] == 0.0):
+            raise ValueError("the motor table needs increasing speeds starting at 0 and one torque and "
+                             "efficiency per speed")
+        return cls(speed, torque, eff, getattr(curve, "description", None))
 
     def max_torque(self, omega, scale=1.0):
         """Table torque [N*m] at ``omega`` [rad/s], times ``scale``."""
@@ -654,15 +665,16 @@ def state(p, powertrain, speed, full=True):
 # ---------------------------------------------------------------------------
 # Acceleration between two speeds, many designs at once
 # ---------------------------------------------------------------------------
-#: Outcome codes (the first five as :mod:`evbook.physics.grid`).
+#: Outcome codes of a run.
 REACHED, CANNOT_START, STALLS, MOTOR_SPEED_LIMIT, TOO_SLOW, SPEED_LIMITER = 0, 1, 2, 3, 4, 5
 
 #: Samples per smooth piece between known kinks, for locating the switches.
 SAMPLES = 9
-#: Bisection steps on a switch speed: the bracket shrinks to 2**-12 of a sample interval
-#: (~1e-4 m/s); a kink misplaced by d costs the quadrature ~d^2 (~1e-10 s), and the
-#: adaptive pass halves any segment whose error estimate says otherwise.
-BISECTIONS = 12
+#: Bisection steps on a switch speed: the bracket shrinks to 2**-26 of a sample interval
+#: (~1e-8 m/s). A kink misplaced by d costs the quadrature ~d^2 (nothing here), but the share of
+#: the time traction limited moves linearly with a tyre-limit switch: 12 steps left it ~2e-6
+#: off an integration in time (tests/test_grid.py), 26 leave it at the integrator's own error.
+BISECTIONS = 26
 #: Halvings of a segment at most, in the adaptive quadrature.
 MAX_LEVELS = 20
 #: Default quadrature tolerance per design [s] (the Kronrod-Gauss difference).
@@ -783,7 +795,7 @@ def acceleration_runs(si, powertrain, v_from=0.0, v_to=26.8224, *, tol=TOL, max_
     Parameters
     ----------
     si : dict
-        SI inputs as for :func:`evbook.physics.dynamics.simulate_zero_to_sixty`, plus
+        SI inputs (:attr:`evbook.io.inputs.Inputs.si`), plus
         optionally ``drivetrain_gear_efficiency`` [-] (default 1),
         ``vehicle_rotating_mass`` [kg] (default 0) and
         ``vehicle_top_speed_limit`` [m/s] (default none).
@@ -910,7 +922,7 @@ def acceleration_runs(si, powertrain, v_from=0.0, v_to=26.8224, *, tol=TOL, max_
 
     # smooth segments: the pieces cut at the switches (row sorted, cuts increasing per piece)
     if row.size:
-        point, lo, hi = _cut(point, lo, hi, row, cut_speed)
+        point, lo, hi = cut_intervals(point, lo, hi, row, cut_speed)
     go = status == REACHED
     mine = go[point]
     point, lo, hi = point[mine], lo[mine], hi[mine]
@@ -967,3 +979,163 @@ def acceleration_runs(si, powertrain, v_from=0.0, v_to=26.8224, *, tol=TOL, max_
         peak_front_torque=out(np.where(reached, peak_tf, nan)), peak_rear_torque=out(np.where(reached, peak_tr, nan)),
         top_speed=out(top), error_estimate=out(np.where(reached, err, nan)), v_from=float(v_from),
         v_to=float(v_to), cuts=cuts)
+
+
+# ---------------------------------------------------------------------------
+# A grid of designs: validated overrides, 0-60 mph outcomes as arrays
+# ---------------------------------------------------------------------------
+#: A factor on every motor's torque (and a datasheet motor's power) [-], default 1: a pseudo-input.
+MOTOR_TORQUE_SCALE = "motor_torque_scale"
+
+
+@dataclass(frozen=True, eq=False)
+class GridResult:
+    """0-60 mph outcomes over a grid of design points (see :func:`zero_to_sixty_grid`).
+
+    Every array has the broadcast shape of the overrides.
+
+    Attributes
+    ----------
+    time_to_60 : 0-60 mph time [s]; ``nan`` where 60 mph is not reached.
+    status : outcome code, a key of :data:`STATUS_TEXT` (``REACHED`` = 0).
+    distance : distance covered from rest to 60 mph [m]; ``nan`` where not reached.
+    traction_limited_share : share of the run's time some axle is at its tyre limit [-].
+    peak_battery_power : largest electrical power drawn from rest to 60 mph [W].
+    peak_battery_current : ``peak_battery_power`` over the pack voltage [A].
+    error_estimate : sum of the Kronrod-Gauss differences of the point's segments [s], an upper
+        bound (by far) of the quadrature error of ``time_to_60``.
+    inputs : the overrides, broadcast to the grid's shape, by name.
+    """
+
+    time_to_60: np.ndarray
+    status: np.ndarray
+    distance: np.ndarray
+    traction_limited_share: np.ndarray
+    peak_battery_power: np.ndarray
+    peak_battery_current: np.ndarray
+    error_estimate: np.ndarray
+    inputs: dict = field(default_factory=dict)
+
+    #: Unit of every result array.
+    UNITS = {"time_to_60": "s", "status": "-", "distance": "m", "traction_limited_share": "-",
+             "peak_battery_power": "W", "peak_battery_current": "A", "error_estimate": "s"}
+
+    @property
+    def shape(self) -> tuple:
+        """Shape of the grid."""
+        return self.time_to_60.shape
+
+    @property
+    def reached(self) -> np.ndarray:
+        """Where 60 mph is reached (bool array)."""
+        return self.status == REACHED
+
+    def to_pandas(self):
+        """One row per design point: the overrides, then the results (units in ``attrs["units"]``)."""
+        import pandas as pd
+
+        columns = {name: np.ravel(value) for name, value in self.inputs.items()}
+        columns.update({name: np.ravel(getattr(self, name)) for name in self.UNITS})
+        frame = pd.DataFrame(columns)
+        frame.attrs["units"] = dict(self.UNITS)
+        return frame
+
+
+def _check_overrides(si, overrides):
+    """The overrides as float arrays and their broadcast shape; ValueError naming the first bad one."""
+    known = GRID_INPUTS + ROAD_LOAD_INPUTS + tuple(AXLE_GEAR_INPUTS) + (MOTOR_TORQUE_SCALE,)
+    for name in overrides:
+        if name not in known:
+            close = get_close_matches(name, known, n=1, cutoff=0.6)
+            hint = f" (did you mean {close[0]!r}?)" if close else ""
+            raise ValueError(f"unknown override {name!r}{hint}; expected one of: {', '.join(known)}")
+    values = {name: np.asarray(value, dtype=float) for name, value in overrides.items()}
+    try:
+        shape = np.broadcast_shapes(*(v.shape for v in values.values()))
+    except ValueError:
+        shapes = ", ".join(f"{n}{v.shape}" for n, v in values.items())
+        raise ValueError(f"the overrides do not broadcast to one shape: {shapes}") from None
+    schema = {f.name: f for f in FIELDS}
+    for name, value in values.items():
+        if not np.all(np.isfinite(value)):
+            raise ValueError(f"override {name} must be finite")
+        if name == MOTOR_TORQUE_SCALE:
+            if np.any(value < 0):
+                raise ValueError(f"override {name} must be >= 0")
+            continue
+        f = schema.get(name) or schema.get(AXLE_GEAR_INPUTS.get(name, ""))
+        if f is None:
+            continue
+        bad = np.zeros(value.shape, dtype=bool)
+        if f.lower is not None:
+            bad |= value <= f.lower if f.lower_open else value < f.lower
+        if f.upper is not None:
+            bad |= value >= f.upper if f.upper_open else value > f.upper
+        if np.any(bad):
+            raise ValueError(f"override {name}: {np.count_nonzero(bad)} value(s) out of range "
+                             f"(e.g. {value[bad].flat[0]!r} SI): {describe_bounds(f)}")
+    if si["vehicle_driven_axle"] in ("rear", "all"):
+        get = {n: values.get(n, si[n]) for n in ("vehicle_wheelbase", "environment_road_friction_coefficient",
+                                                 "vehicle_cg_height")}
+        ok = rear_drive_possible(get["vehicle_wheelbase"], get["environment_road_friction_coefficient"],
+                                 get["vehicle_cg_height"])
+        if not np.all(ok):
+            raise ValueError(
+                f"rear-wheel drive needs wheelbase > friction coefficient * CG height, not so at "
+                f"{np.count_nonzero(~np.broadcast_to(ok, shape))} point(s): the front wheels would lift before "
+                f"the rear tyres slip, and eq. 23 does not apply")
+    return values, shape
+
+
+def zero_to_sixty_grid(si: dict, powertrain, *, tol: float = TOL, max_time: float = 120.0,
+                       **overrides) -> GridResult:
+    """Full-throttle 0-60 mph times for a grid of design points, all at once (eqs. 17-23).
+
+    Parameters
+    ----------
+    si : dict
+        SI inputs by name (:attr:`evbook.io.inputs.Inputs.si`): the values of every input not overridden.
+    powertrain : a :class:`Powertrain`, or one motor (table or datasheet) on ``si["vehicle_driven_axle"]``.
+    tol : float
+        Quadrature tolerance per point [s] (:func:`acceleration_runs`).
+    max_time : float
+        Horizon [s]; a point slower than this does not reach 60 mph (``TOO_SLOW``).
+    **overrides : array_like
+        Arrays that replace the scalar SI input of the same name (a name of
+        :data:`evbook.io.inputs.GRID_INPUTS`, the measured road load's, an axle's
+        gear, in SI), broadcast against each other, e.g. ``battery_mass=m[:, None],
+        drivetrain_gear_ratio=g[None, :]``; ``motor_torque_scale`` [-] multiplies every
+        motor's torque. Values are checked against the input file's bounds.
+
+    Returns
+    -------
+    GridResult
+        Arrays of the broadcast shape.
+
+    Raises
+    ------
+    ValueError
+        For an unknown override name, overrides that do not broadcast, values out of the inputs'
+        bounds, or rear drive with wheelbase <= mu h at some point.
+
+    Notes
+    -----
+    The validated front end of :func:`acceleration_runs` from rest to 60 mph (the one vectorised
+    integrator of the vehicle model).
+    """
+    if not (tol > 0 and max_time > 0):
+        raise ValueError(f"tol and max_time must be positive, got {tol!r} and {max_time!r}")
+    powertrain = as_powertrain(si, powertrain)
+    values, shape = _check_overrides(si, overrides)
+    runs = acceleration_runs(si, powertrain, 0.0, 26.8224, tol=tol, max_time=max_time, **values)
+    voltage = np.broadcast_to(values.get("battery_voltage", si["battery_voltage"]), shape)
+
+    def arr(x):
+        return np.asarray(x, dtype=float).reshape(shape)
+
+    return GridResult(time_to_60=arr(runs.time), status=np.asarray(runs.status, dtype=np.int8).reshape(shape),
+                      distance=arr(runs.distance), traction_limited_share=arr(runs.traction_limited_share),
+                      peak_battery_power=arr(runs.peak_battery_power),
+                      peak_battery_current=arr(runs.peak_battery_power) / voltage,
+                      error_estimate=arr(runs.error_estimate),
+                      inputs={n: np.broadcast_to(v, shape) for n, v in values.items()})

@@ -1,4 +1,4 @@
-"""One full-throttle run of an issue-12 powertrain, with its time trace (paper Section III, eqs. 17-23).
+"""One full-throttle run of the vehicle model with its time trace (paper Section III, eqs. 17-23).
 
 :func:`evbook.physics.powertrain.acceleration_runs` gives the time between two
 speeds as t = integral dV / a(V); the workbook's Dynamic and Trace sheets also
@@ -27,7 +27,7 @@ import numpy as np
 
 from . import powertrain as pt
 from .dynamics import SIXTY_MPH, traction_limit_front, traction_limit_rear
-from .grid import RULES
+from .quadrature import RULES
 
 #: Cells of the speed grid between rest and the end speed (kinks are added to them).
 GRID_CELLS = 400

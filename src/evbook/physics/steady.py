@@ -70,7 +70,7 @@ def steady_state(si: dict) -> dict:
         ``requirements_range`` (a dynamics-only study) the keys of
         :data:`RANGE_RESULTS` are absent.
     """
-    if "requirements_range" not in si:           # no range model (issue 12 item 6)
+    if "requirements_range" not in si:           # no range model (a dynamics-only study)
         full = steady_state({**si, **RANGE_STAND_INS})
         return {k: v for k, v in full.items() if k not in RANGE_RESULTS}
     g = si["environment_gravity"]
