@@ -270,7 +270,8 @@ def test_check_rebuild_export_diff_round_trip_the_awd_workbook(books, tmp_path):
     # export gives back the file's inputs and blocks
     back = tmp_path / "back.yaml"
     assert run("export", rebuilt, "-o", back).exit_code == 0
-    assert load(back).powertrain_blocks == inputs.powertrain_blocks and load(back).si == inputs.si
+    assert load(back).motors == inputs.motors and load(back).acceleration == inputs.acceleration
+    assert load(back).si == inputs.si
     # diff names the typed input first and the moved 0-60 time
     res = run("diff", books["ioniq5_awd"], rebuilt)
     assert res.exit_code == 1

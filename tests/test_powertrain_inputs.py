@@ -101,7 +101,7 @@ def test_templates_build_and_read_back(tmp_path, name):
                  "rated_motor_torque"):
         assert name in wb.defined_names, name
     assert "powertrain_top_speed" not in wb.defined_names and "powertrain_gear_ratio_max" not in wb.defined_names
-    assert "powertrain_spec" in wb.defined_names
+    assert "powertrain_spec" not in wb.defined_names
     assert "Dynamic" in wb.sheetnames and "Trace" in wb.sheetnames       # from evbook.physics.powertrain_run
     assert "zero_to_sixty_time" in wb.defined_names
     res = runner.invoke(main, ["check", str(out)])
@@ -109,7 +109,7 @@ def test_templates_build_and_read_back(tmp_path, name):
     exported = tmp_path / "back.yaml"
     assert runner.invoke(main, ["export", str(out), "-o", str(exported)]).exit_code == 0
     back = load(exported)
-    assert back.powertrain_blocks == inp.powertrain_blocks
+    assert back.si == inp.si
     assert back.motors == inp.motors and back.acceleration == inp.acceleration
 
 

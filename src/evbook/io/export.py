@@ -23,6 +23,8 @@ def to_data(inp: inputs_mod.Inputs) -> dict:
         data["notes"] = inp.notes
     for item in inp.items.values():
         f = item.field
+        if isinstance(f, inputs_mod.BlockField):       # the motor blocks and targets, below
+            continue
         node = data
         for part in f.path[:-1]:
             node = node.setdefault(part, {})
@@ -55,23 +57,51 @@ def to_data(inp: inputs_mod.Inputs) -> dict:
                            "speed_mps": [_num(float(x)) for x in spec["speed_mps"]]}
                           for spec in inp.cycle_specs]
     if inp.motor is not None:
-        m = inp.motor
-        motor = {}
-        if m.description:
-            motor["description"] = m.description
-        motor["speed_unit"] = m.speed_unit
-        motor["torque_unit"] = m.torque_unit
-        motor["curve"] = [[_num(v) for v in row] for row in m.rows]
-        data["motor"] = motor
-    for key, block in inp.powertrain_blocks.items():           # issue-12 forms, as given
-        if key == "acceleration":
-            data.setdefault("requirements", {})["acceleration"] = block
-        else:
-            data[key] = block
+        data["motor"] = _table_motor(inp.motor)
+    if inp.si.get("vehicle_driven_axle") == "all":
+        for axle in ("front", "rear"):
+            data[f"{axle}_motor"] = _motor_block(inp, f"{axle}_motor", inp.motors[axle])
+    elif inp.motor is None and inp.motors:
+        data["motor"] = _motor_block(inp, "motor", next(iter(inp.motors.values())))
+    if inp.acceleration_given:
+        targets: dict = {}
+        for (index, key), item in inp.block_items("acceleration").items():
+            targets.setdefault(index, {})[key] = item.as_text
+        data.setdefault("requirements", {})["acceleration"] = [targets[i] for i in sorted(targets)]
     # sections in the template's order
     order = ["name", "notes", "vehicle", "environment", "battery", "drivetrain", "requirements", "cycles", "motor",
              "front_motor", "rear_motor", "studies"]
     return {k: data[k] for k in order if k in data}
+
+
+def _table_motor(m: inputs_mod.MotorCurve) -> dict:
+    motor = {}
+    if m.description:
+        motor["description"] = m.description
+    motor["speed_unit"] = m.speed_unit
+    motor["torque_unit"] = m.torque_unit
+    motor["curve"] = [[_num(v) for v in row] for row in m.rows]
+    return motor
+
+
+def _motor_block(inp: inputs_mod.Inputs, block: str, motor) -> dict:
+    """A motor block as typed: a table motor's rows, or a datasheet motor's items (and an axle's gear)."""
+    items = inp.block_items(block)
+    if isinstance(motor, inputs_mod.MotorCurve):
+        out = _table_motor(motor)
+    else:
+        out = {"description": motor.description} if motor.description else {}
+        for key in ("peak_torque", "peak_power", "max_speed"):
+            out[key] = items[key].as_text
+        if motor.efficiency_typed is not None:
+            out["efficiency"] = [[f"{inputs_mod.format_number(v)} {unit}".strip(), _num(e)]
+                                 for (v, unit, _), e in zip(motor.efficiency_typed, motor.efficiency_value)]
+        else:
+            out["efficiency"] = _num(items["efficiency"].value)
+    for key in inputs_mod.AXLE_GEAR_KEYS:
+        if key in items:
+            out[key] = _num(items[key].value)
+    return out
 
 
 def to_yaml(inp: inputs_mod.Inputs, header: str | None = None) -> str:

@@ -219,7 +219,7 @@ STUDY_DEFAULTS = {
 }
 
 SECTIONS = ("vehicle", "environment", "battery", "drivetrain", "requirements")
-TOP_LEVEL = {"name", "notes", *SECTIONS, "motor", "front_motor", "rear_motor", "studies", "cycles"}
+TOP_LEVEL = {"name", "notes", *SECTIONS, "motor", "front_motor", "rear_motor", "motors", "studies", "cycles"}
 #: requirements keys that are not scalar fields
 REQUIREMENT_LISTS = ("acceleration",)
 #: Keys of a section that are not scalar fields (validated by their own loader).
@@ -279,11 +279,9 @@ class Inputs:
     motor: "MotorCurve | None" = None    # the motor table of a one-motor vehicle (the paper's Dynamic sheets)
     #: motors by axle ("front"/"rear"): MotorCurve or io.powertrain_inputs.MotorDatasheet (issue 12)
     motors: dict = field(default_factory=dict)
-    #: requirements.acceleration (io.powertrain_inputs.AccelerationTarget), as given; () if absent
+    #: requirements.acceleration (io.powertrain_inputs.AccelerationTarget), as given, or the 0-60 mph shorthand
+    #: of requirements.zero_to_sixty when the file uses the other powertrain forms; () otherwise
     acceleration: tuple = ()
-    #: the issue-12 blocks as given (motor datasheet, front_motor, rear_motor, requirements.acceleration),
-    #: kept for the workbook's round trip; {} when the file uses none
-    powertrain_blocks: dict = field(default_factory=dict)
     studies: object = None            # evbook.io.studies.StudySpecs
     warnings: list = field(default_factory=list)   # things skipped, for the build to report
     cycles: list = field(default_factory=list)        # io.cycle_data.Cycle, from the cycles: list
@@ -292,9 +290,26 @@ class Inputs:
 
     @property
     def uses_powertrain(self) -> bool:
-        """Whether the file uses the issue-12 forms (a datasheet motor, a motor per axle or
-        requirements.acceleration): then the Requirements sheet lists the acceleration targets."""
-        return bool(self.powertrain_blocks)
+        """Whether the file uses a datasheet motor, a motor per axle or requirements.acceleration: then the
+        Requirements sheet lists the acceleration targets."""
+        return (bool(self.motors) and self.motor is None) or self.acceleration_given
+
+    @property
+    def acceleration_given(self) -> bool:
+        """Whether the file gives requirements.acceleration (its targets are input cells), rather than
+        leaving the 0-60 mph shorthand of requirements.zero_to_sixty."""
+        return any(isinstance(it.field, BlockField) and it.field.block == "acceleration"
+                   for it in self.items.values())
+
+    def block_items(self, block: str) -> dict:
+        """``{YAML key: InputItem}`` of one motor block (``"motor"``, ``"front_motor"``, ``"rear_motor"``) or,
+        for ``"acceleration"``, ``{(index, key): InputItem}`` of the targets."""
+        out = {}
+        for it in self.items.values():
+            f = it.field
+            if isinstance(f, BlockField) and f.block == block:
+                out[(f.index, f.path[-1]) if block == "acceleration" else f.path[-1]] = it
+        return out
 
     @property
     def has_range(self) -> bool:
@@ -360,6 +375,90 @@ class MotorCurve:
 
 
 MOTOR_KEYS = ("description", "speed_unit", "torque_unit", "curve")
+#: The motor blocks of the input file: one motor, or one per axle (vehicle.driven_axle: all).
+MOTOR_BLOCKS = ("motor", "front_motor", "rear_motor")
+#: Keys of a motor on an axle (front_motor, rear_motor) beyond the motor's own: its reduction gear.
+AXLE_GEAR_KEYS = ("gear_ratio", "gear_efficiency")
+
+
+@dataclass(frozen=True)
+class BlockField(Field):
+    """A scalar input inside a motor block or an acceleration target, with its own defined name.
+
+    ``block`` is ``"motor"``, ``"front_motor"``, ``"rear_motor"`` or ``"acceleration"``. A motor's
+    input is named by its path (``front_motor.peak_power`` -> ``front_motor_peak_power``); a target's
+    by ``stem`` (``acceleration_0mph_60mph``): ``<stem>_from``, ``<stem>_to`` and ``<stem>_target``
+    (the time ``within``), its key ``requirements.acceleration[<index>].within``.
+    """
+
+    block: str = ""
+    index: int = -1
+    stem: str = ""
+
+    @property
+    def name(self) -> str:
+        if self.block == "acceleration":
+            return f"{self.stem}_{'target' if self.path[-1] == 'within' else self.path[-1]}"
+        return "_".join(self.path)
+
+    @property
+    def key(self) -> str:
+        return key_text(self.path)
+
+
+def motor_fields(block: str) -> dict:
+    """``{key: BlockField}`` of a datasheet motor's scalars (and, on an axle, its gear) in ``block``."""
+    where = "front axle" if block == "front_motor" else "rear axle" if block == "rear_motor" else "motor"
+    src = "Datasheet (beyond the paper)"
+    out = {
+        "peak_torque": BlockField((block, "peak_torque"), f"Peak torque ({where})", "T_peak", "torque", src,
+                                  "Maximum torque of the motor, held up to the base speed peak_power / peak_torque",
+                                  block=block, **POS),
+        "peak_power": BlockField((block, "peak_power"), f"Peak power ({where})", "P_peak", "power", src,
+                                 "Maximum mechanical power of the motor, T = P_peak / omega above the base speed",
+                                 block=block, **POS),
+        "max_speed": BlockField((block, "max_speed"), f"Maximum speed ({where})", "omega_max", "angular_speed",
+                                src, "Speed limit of the motor: no torque beyond it (above the base speed)",
+                                block=block, **POS),
+        "efficiency": BlockField((block, "efficiency"), f"Efficiency ({where})", "eta_m", "number", src,
+                                 "Motor efficiency at full load (electrical input = mechanical power / efficiency)",
+                                 block=block, **FRACTION),
+    }
+    if block != "motor":
+        out.update(axle_gear_fields(block))
+    return out
+
+
+def axle_gear_fields(block: str) -> dict:
+    """``{key: BlockField}`` of the reduction gear of the motor of one axle (optional keys)."""
+    where = "front axle" if block == "front_motor" else "rear axle"
+    src = "Beyond the paper (a motor per axle)"
+    return {
+        "gear_ratio": BlockField((block, "gear_ratio"), f"Gear reduction ({where})", "G", "number", src,
+                                 f"Ratio of motor speed to wheel speed on the {where} (absent: drivetrain.gear_ratio)",
+                                 block=block, required=False, **POS),
+        "gear_efficiency": BlockField((block, "gear_efficiency"), f"Gear efficiency ({where})", "eta_g", "number",
+                                      src, f"Torque efficiency of the {where}'s gear (absent: "
+                                      "drivetrain.gear_efficiency)", block=block, required=False, **FRACTION),
+    }
+
+
+def target_fields(index: int, stem: str) -> dict:
+    """``{key: BlockField}`` of acceleration target ``index`` (``from``, ``to``, ``within``)."""
+    path = ("requirements", "acceleration", f"[{index}]")
+    n = index + 1
+    src = "Beyond the paper (requirements.acceleration)"
+    return {
+        "from": BlockField(path + ("from",), f"Acceleration target {n}: from speed", "V_from", "speed", src,
+                           "Speed at which the full-throttle run starts (0 from rest)", block="acceleration",
+                           index=index, stem=stem, lower=0.0, lower_open=False),
+        "to": BlockField(path + ("to",), f"Acceleration target {n}: to speed", "V_to", "speed", src,
+                         "Speed the run must reach (above the from speed)", block="acceleration", index=index,
+                         stem=stem, **POS),
+        "within": BlockField(path + ("within",), f"Acceleration target {n}: within", "t_max", "time", src,
+                             "Longest acceptable time from the from speed to the to speed", block="acceleration",
+                             index=index, stem=stem, **POS),
+    }
 
 
 @dataclass(frozen=True)

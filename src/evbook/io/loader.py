@@ -15,7 +15,7 @@ from pathlib import Path
 from ..errors import InputError
 from . import powertrain_inputs, studies
 from .cycle_data import load_cycles
-from .inputs import (FIELDS, MOTOR_KEYS, REQUIREMENT_LISTS, SECTIONS, SPECIAL_KEYS, STUDY_DEFAULTS, STUDY_FIELDS, TOP_LEVEL,
+from .inputs import (AXLE_GEAR_KEYS, FIELDS, MOTOR_KEYS, axle_gear_fields, REQUIREMENT_LISTS, SECTIONS, SPECIAL_KEYS, STUDY_DEFAULTS, STUDY_FIELDS, TOP_LEVEL,
                      MAX_FIG2_RANGES, RANGE_INPUTS,
                      Field, InputItem, Inputs, MotorCurve, check_bounds, format_number, key_text, plain_number,
                      range_field, rear_drive_possible, suggest)
@@ -25,12 +25,14 @@ from .limits import (MAX_DESCRIPTION_CHARS, MAX_MOTOR_ROWS, MAX_NAME_CHARS, MAX_
 from .units import ParsedQuantity, UnitProblem, factor_to_si, parse_quantity, split_number_unit
 
 
-def _load_motor(block, lines, err, path=("motor",)):
+def _load_motor(block, lines, err, path=("motor",), axle=False):
     if not isinstance(block, dict):
         raise err(path, "must be a mapping with speed_unit, torque_unit and curve")
     for key in block:
-        if key not in MOTOR_KEYS:
-            raise err(path + (key,), f"unknown key{suggest(key, MOTOR_KEYS)}")
+        if key not in MOTOR_KEYS and not (axle and key in AXLE_GEAR_KEYS):
+            if key in AXLE_GEAR_KEYS:
+                powertrain_inputs.check_keys({key: None}, path, err, MOTOR_KEYS, "table form")
+            raise err(path + (key,), f"unknown key{suggest(key, MOTOR_KEYS + (AXLE_GEAR_KEYS if axle else ()))}")
     for key in ("speed_unit", "torque_unit", "curve"):
         if block.get(key) is None:
             raise err(path + (key,), "missing required key")
@@ -243,45 +245,102 @@ def from_data(data, lines=None, source=None, base_dir=None) -> Inputs:
     return inputs
 
 
-def _any_motor(block, path, lines, err):
-    """A motor block in either form: the table (MotorCurve) or the datasheet (MotorDatasheet)."""
+def _any_motor(block, path, lines, err, inputs: Inputs, axle=False):
+    """A motor block in either form: the table (MotorCurve) or the datasheet (MotorDatasheet, its scalars
+    and, on an axle, its gear become input items)."""
+    def make_item(f, raw):
+        return _item(f, raw, lines.get(f.path), err)
+
     if powertrain_inputs.is_datasheet(block):
-        return powertrain_inputs.load_datasheet_motor(block, path, err)
-    return _load_motor(block, lines, err, path)
+        motor, items = powertrain_inputs.load_datasheet_motor(block, path, err, make_item, axle=axle)
+    else:
+        motor = _load_motor(block, lines, err, path, axle=axle)
+        gear = axle_gear_fields(path[0]) if axle else {}
+        items = [make_item(f, block[key]) for key, f in gear.items() if block.get(key) is not None]
+    for it in items:
+        inputs.items[it.name] = it
+    return motor
+
+
+def _motors_list(data, lines, err):
+    """``motors: [{axle: front, ...}, {axle: rear, ...}]`` as ``front_motor`` and ``rear_motor`` blocks (the
+    same inputs and cells), with an ``err`` that names the list's entries."""
+    raw = data["motors"]
+    if any(data.get(k) is not None for k in ("motor", "front_motor", "rear_motor")):
+        raise err(("motors",), "give either motors: or motor / front_motor / rear_motor, not both")
+    if not isinstance(raw, list) or not raw:
+        raise err(("motors",), "must be a list of motors, each with axle: front or axle: rear")
+    blocks, where = {}, {}
+    for i, entry in enumerate(raw):
+        ipath = ("motors", f"[{i}]")
+        if not isinstance(entry, dict):
+            raise err(ipath, "must be a motor block with axle: front or axle: rear")
+        axle = entry.get("axle")
+        if axle not in ("front", "rear"):
+            raise err(ipath + ("axle",), f"must be front or rear, got {axle!r}")
+        key = f"{axle}_motor"
+        if key in blocks:
+            raise err(ipath + ("axle",), f"a second {axle} motor")
+        blocks[key] = {k: v for k, v in entry.items() if k != "axle"}
+        where[key] = ipath
+    for key in ("front_motor", "rear_motor"):
+        if key not in blocks:
+            raise err(("motors",), f"no {key.split('_')[0]} motor: with motors: give one for each axle (axle: front, "
+                                   "axle: rear)")
+    mapped = dict(lines)
+    for key, ipath in where.items():
+        for path, line in lines.items():
+            if path[:2] == ipath:
+                mapped[(key,) + path[2:]] = line
+
+    def list_err(path, msg):
+        path = tuple(path)
+        if path and path[0] in where:
+            path = where[path[0]] + path[1:]
+        return err(path, msg)
+
+    return blocks, mapped, list_err
 
 
 def _load_motors(data, inputs: Inputs, lines, err):
-    """``motor`` (table or datasheet form), ``front_motor``/``rear_motor`` with ``driven_axle: all``,
-    and ``requirements.acceleration`` (issue 12)."""
+    """``motor`` (table or datasheet form), ``front_motor``/``rear_motor`` (or a ``motors:`` list) with
+    ``driven_axle: all``, and ``requirements.acceleration``."""
     axle = inputs.si["vehicle_driven_axle"]
-    blocks = {}
+    if data.get("motors") is not None:
+        if axle != "all":
+            raise err(("motors",), f"only with vehicle.driven_axle: all (it is {axle}); use motor: for one motor")
+        blocks, motor_lines, motor_err = _motors_list(data, lines, err)
+    else:
+        blocks = {k: data[k] for k in ("front_motor", "rear_motor") if data.get(k) is not None}
+        motor_lines, motor_err = lines, err
     for key in ("front_motor", "rear_motor"):
-        if data.get(key) is not None and axle != "all":
+        if blocks.get(key) is not None and axle != "all":
             raise err((key,), f"only with vehicle.driven_axle: all (it is {axle}); use motor: for one motor")
     if axle == "all":
         if data.get("motor") is not None:
             raise err(("motor",), "with vehicle.driven_axle: all give front_motor and rear_motor instead")
         for key in ("front_motor", "rear_motor"):
-            if data.get(key) is None:
+            if blocks.get(key) is None:
                 raise err((key,), "missing required key: vehicle.driven_axle is all")
-            inputs.motors[key.split("_")[0]] = _any_motor(data[key], (key,), lines, err)
-            blocks[key] = data[key]
+            inputs.motors[key.split("_")[0]] = _any_motor(blocks[key], (key,), motor_lines, motor_err, inputs,
+                                                          axle=True)
     elif data.get("motor") is not None:
-        motor = _any_motor(data["motor"], ("motor",), lines, err)
+        motor = _any_motor(data["motor"], ("motor",), lines, err, inputs)
         inputs.motors[axle] = motor
         if isinstance(motor, MotorCurve):
             inputs.motor = motor                 # the paper's one-table-motor model and its sheets
-        else:
-            blocks["motor"] = data["motor"]
     req = data.get("requirements") or {}
     if req.get("acceleration") is not None:
-        inputs.acceleration = powertrain_inputs.load_targets(req["acceleration"], ("requirements", "acceleration"),
-                                                             err)
-        blocks["acceleration"] = req["acceleration"]
-    if blocks:
+        def make_item(f, raw):
+            return _item(f, raw, lines.get(f.path), err)
+
+        inputs.acceleration, items = powertrain_inputs.load_targets(
+            req["acceleration"], ("requirements", "acceleration"), err, make_item)
+        for it in items:
+            inputs.items[it.name] = it
+    if inputs.uses_powertrain:
         if not inputs.motors:
             raise err(("motor",), "requirements.acceleration needs a motor")
-        inputs.powertrain_blocks = blocks
 
 
 def _load_sub_block(block, path, known, inputs: Inputs, lines, err):

@@ -1,7 +1,10 @@
-"""Input-file forms of issue 12: datasheet motors, one motor per axle, acceleration targets.
+"""Input-file forms beyond the paper: datasheet motors, one motor per axle, acceleration targets.
 
-Used by :mod:`evbook.inputs`. Every error is one line naming the key (through
-the loader's ``err(path, message)``, which adds the file and line).
+Used by :mod:`evbook.io.loader`. Every error is one line naming the key (through
+the loader's ``err(path, message)``, which adds the file and line). Every
+scalar of these blocks is an ordinary input item (:class:`evbook.io.inputs.BlockField`,
+an input cell with its defined name in the workbook), validated by the
+loader's ``make_item``.
 
 Forms::
 
@@ -13,7 +16,8 @@ Forms::
       efficiency: 0.92          # or a small table: [[0 rpm, 0.85], [6000 rpm, 0.94]]
 
     vehicle:
-      driven_axle: all          # with front_motor and rear_motor (either form), or
+      driven_axle: all          # with front_motor and rear_motor (either form; optional
+                                # gear_ratio and gear_efficiency each), or
     motors:                     # ... a list: [{axle: front, ...}, {axle: rear, ...}]
 
     requirements:
@@ -26,10 +30,11 @@ from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from difflib import get_close_matches
 
-from .limits import MAX_DESCRIPTION_CHARS, text_problem
+from .inputs import AXLE_GEAR_KEYS, motor_fields, target_fields
+from .limits import MAX_DESCRIPTION_CHARS, MAX_MOTOR_ROWS, text_problem
 from .units import UnitProblem, parse_quantity
 
 
@@ -39,7 +44,8 @@ class MotorDatasheet:
     :class:`evbook.physics.powertrain.DatasheetMotor` (``as_motor`` converts).
 
     ``peak_torque`` [N*m], ``peak_power`` [W], ``max_speed`` [rad/s]; ``efficiency``
-    [-] constant, or ``efficiency_speed`` [rad/s] / ``efficiency_value`` [-] rows.
+    [-] constant, or ``efficiency_speed`` [rad/s] / ``efficiency_value`` [-] rows
+    (``efficiency_typed``: those rows' speeds as typed, ``(number, unit, factor)``).
     """
 
     peak_torque: float
@@ -49,6 +55,7 @@ class MotorDatasheet:
     efficiency_speed: tuple | None = None
     efficiency_value: tuple | None = None
     description: str | None = None
+    efficiency_typed: tuple | None = None
 
     kind = "datasheet"
 
@@ -94,36 +101,35 @@ def is_datasheet(block) -> bool:
     return isinstance(block, dict) and ("peak_torque" in block or "peak_power" in block)
 
 
-def _quantity(block, key, dimension, path, err, positive=True):
-    raw = block.get(key)
-    if raw is None:
-        raise err(path + (key,), "missing required key")
-    try:
-        q = parse_quantity(raw, dimension)
-    except UnitProblem as exc:
-        raise err(path + (key,), str(exc)) from None
-    if positive and not q.si > 0:
-        raise err(path + (key,), f"must be positive, got {raw!r}")
-    return q
+def check_keys(block, path, err, allowed, form):
+    """Refuse a key of a motor block that its form does not take (one line, with a suggestion)."""
+    for key in block:
+        if key in allowed:
+            continue
+        if key in AXLE_GEAR_KEYS:
+            raise err(path + (key,), "a gear per axle is only for front_motor and rear_motor (vehicle.driven_axle: "
+                                     "all); one motor uses drivetrain.gear_ratio and drivetrain.gear_efficiency")
+        close = get_close_matches(str(key), allowed, n=1, cutoff=0.6)
+        hint = f" (did you mean {close[0]!r}?)" if close else ""
+        raise err(path + (key,), f"unknown key{hint}; the {form} takes {', '.join(allowed)}")
 
 
-def _efficiency(raw, path, err):
-    """A number in (0, 1], or rows [speed with unit, efficiency] with increasing speeds."""
-    if isinstance(raw, (int, float)) and not isinstance(raw, bool):
-        if not 0 < raw <= 1:
-            raise err(path, f"must be in (0, 1], got {raw!r}")
-        return float(raw), None, None
+def _efficiency_table(raw, path, err):
+    """Rows [speed with unit, efficiency] with increasing speeds: (speeds SI, values, speeds as typed)."""
     if not isinstance(raw, list) or len(raw) < 2:
         raise err(path, "must be a number in (0, 1] or a list of at least two rows [speed, efficiency]")
-    speeds, values = [], []
+    if len(raw) > MAX_MOTOR_ROWS:
+        raise err(path, f"{len(raw):,} rows; the limit is {MAX_MOTOR_ROWS:,} rows")
+    speeds, values, typed = [], [], []
     for i, row in enumerate(raw):
         rpath = path + (f"[{i}]",)
         if not isinstance(row, list) or len(row) != 2:
             raise err(rpath, f"must be [speed, efficiency], e.g. ['3000 rpm', 0.93], got {row!r}")
         try:
-            w = parse_quantity(row[0], "angular_speed").si
+            q = parse_quantity(row[0], "angular_speed")
         except UnitProblem as exc:
             raise err(rpath, f"speed: {exc}") from None
+        w = q.si
         e = row[1]
         if isinstance(e, bool) or not isinstance(e, (int, float)) or not 0 < e <= 1:
             raise err(rpath, f"efficiency must be a number in (0, 1], got {e!r}")
@@ -133,41 +139,64 @@ def _efficiency(raw, path, err):
             raise err(rpath, "speed must be >= 0")
         speeds.append(float(w))
         values.append(float(e))
-    return 1.0, tuple(speeds), tuple(values)
+        typed.append((q.value, q.unit, q.factor))
+    return tuple(speeds), tuple(values), tuple(typed)
 
 
-def load_datasheet_motor(block, path, err) -> MotorDatasheet:
-    """A :class:`MotorDatasheet` from its YAML block at ``path``."""
+def load_datasheet_motor(block, path, err, make_item, axle=False) -> tuple:
+    """A :class:`MotorDatasheet` from its YAML block at ``path``, and its scalar input items.
+
+    ``make_item(field, raw)`` is the loader's validation of one scalar input (unit, bounds, plausibility);
+    the motor is built from the items' SI values, so the two always agree. ``axle``: the motor of one axle,
+    which may give its own ``gear_ratio`` and ``gear_efficiency``. Returns ``(motor, [InputItem, ...])``.
+    """
     if not isinstance(block, dict):
         raise err(path, "must be a mapping: peak_torque, peak_power, max_speed, efficiency")
-    for key in block:
-        if key not in DATASHEET_KEYS:
-            close = get_close_matches(str(key), DATASHEET_KEYS, n=1, cutoff=0.6)
-            hint = f" (did you mean {close[0]!r}?)" if close else ""
-            raise err(path + (key,), f"unknown key{hint}; the datasheet form takes {', '.join(DATASHEET_KEYS)}")
-    torque = _quantity(block, "peak_torque", "torque", path, err)
-    power = _quantity(block, "peak_power", "power", path, err)
-    speed = _quantity(block, "max_speed", "angular_speed", path, err)
-    if "efficiency" not in block:
+    check_keys(block, path, err, DATASHEET_KEYS + (AXLE_GEAR_KEYS if axle else ()), "datasheet form")
+    fields = motor_fields(path[0])
+    items = {}
+    for key in ("peak_torque", "peak_power", "max_speed"):
+        if block.get(key) is None:
+            raise err(path + (key,), "missing required key")
+        items[key] = make_item(fields[key], block[key])
+    if block.get("efficiency") is None:
         raise err(path + ("efficiency",), "missing required key (a number in (0, 1] or a small table)")
-    eff, eff_speed, eff_value = _efficiency(block["efficiency"], path + ("efficiency",), err)
-    if not power.si / torque.si < speed.si:
+    eff, eff_speed, eff_value, eff_typed = 1.0, None, None, None
+    if isinstance(block["efficiency"], list):
+        eff_speed, eff_value, eff_typed = _efficiency_table(block["efficiency"], path + ("efficiency",), err)
+    else:
+        items["efficiency"] = make_item(fields["efficiency"], block["efficiency"])
+        eff = float(items["efficiency"].si)
+    torque, power, speed = (items[k].si for k in ("peak_torque", "peak_power", "max_speed"))
+    if not power / torque < speed:
         raise err(path + ("max_speed",), f"must exceed the base speed peak_power / peak_torque "
-                                         f"({power.si / torque.si * 30 / math.pi:.5g} rpm)")
+                                         f"({power / torque * 30 / math.pi:.5g} rpm)")
+    desc = description(block, path, err)
+    for key in AXLE_GEAR_KEYS if axle else ():
+        if block.get(key) is not None:
+            items[key] = make_item(fields[key], block[key])
+    motor = MotorDatasheet(peak_torque=torque, peak_power=power, max_speed=speed, efficiency=eff,
+                           efficiency_speed=eff_speed, efficiency_value=eff_value, description=desc,
+                           efficiency_typed=eff_typed)
+    return motor, list(items.values())
+
+
+def description(block, path, err):
+    """A motor block's ``description`` (text within the limits), or None."""
     desc = block.get("description")
     if desc is not None and not isinstance(desc, str):
         raise err(path + ("description",), "must be text")
     if desc is not None and (problem := text_problem(desc, MAX_DESCRIPTION_CHARS, allow_newlines=True)):
         raise err(path + ("description",), problem)
-    return MotorDatasheet(peak_torque=torque.si, peak_power=power.si, max_speed=speed.si, efficiency=eff,
-                          efficiency_speed=eff_speed, efficiency_value=eff_value, description=desc)
+    return desc
 
 
-def load_targets(raw, path, err) -> tuple:
-    """``requirements.acceleration``: a tuple of :class:`~evbook.targets.AccelerationTarget`."""
+def load_targets(raw, path, err, make_item) -> tuple:
+    """``requirements.acceleration``: a tuple of :class:`AccelerationTarget`, and the targets' input items
+    (``from``, ``to`` and ``within`` of each; ``make_item`` as in :func:`load_datasheet_motor`)."""
     if not isinstance(raw, list) or not raw:
         raise err(path, "must be a list of targets like {from: 0 mph, to: 60 mph, within: 10 s}")
-    out, names = [], set()
+    out, names, all_items = [], set(), []
     for i, item in enumerate(raw):
         ipath = path + (f"[{i}]",)
         if not isinstance(item, dict):
@@ -175,20 +204,24 @@ def load_targets(raw, path, err) -> tuple:
         for key in item:
             if key not in TARGET_KEYS:
                 raise err(ipath + (str(key),), "unknown key; a target has from, to and within")
-        v_from = _quantity(item, "from", "speed", ipath, err, positive=False)
-        v_to = _quantity(item, "to", "speed", ipath, err)
-        within = _quantity(item, "within", "time", ipath, err)
-        if v_from.si < 0:
-            raise err(ipath + ("from",), "must be >= 0")
-        if not v_from.si < v_to.si:
-            raise err(ipath + ("to",), f"must be above 'from' ({item['from']})")
-        target = AccelerationTarget(v_from.si, v_to.si, within.si, str(item["from"]).strip(),
-                                    str(item["to"]).strip(), str(item["within"]).strip())
+        for key in TARGET_KEYS:
+            if item.get(key) is None:
+                raise err(ipath + (key,), "missing required key")
+        typed = {key: make_item(f, item[key]) for key, f in target_fields(i, "").items()}
+        # named after the speeds as typed (number in its shortest form and unit): 0 mph -> 0mph
+        stem = f"acceleration_{speed_token(typed['from'].as_text)}_{speed_token(typed['to'].as_text)}"
+        items = {key: replace(it, field=f) for (key, it), f in zip(typed.items(), target_fields(i, stem).values())}
+        v_from, v_to, within = (items[k].si for k in TARGET_KEYS)
+        if not v_from < v_to:
+            raise err(ipath + ("to",), f"must be above 'from' ({items['from'].as_text})")
+        target = AccelerationTarget(v_from, v_to, within, items["from"].as_text, items["to"].as_text,
+                                    items["within"].as_text)
         if target.name in names:
             raise err(ipath, f"a second target {target.label}")
         names.add(target.name)
         out.append(target)
-    return tuple(out)
+        all_items += items.values()
+    return tuple(out), all_items
 
 
 def zero_to_sixty_target(within):

@@ -69,6 +69,17 @@ class MotorTable:
 
 
 @dataclass(frozen=True)
+class EfficiencyTable:
+    """Columns of a datasheet motor's efficiency table on the Inputs sheet (rows named
+    ``<motor>_efficiency_speed`` [rad/s] and ``<motor>_efficiency`` [-]; the motor table's columns)."""
+
+    speed: int = 2          # as typed
+    unit: int = 3           # the speed's unit, as typed
+    speed_si: int = 4
+    efficiency: int = 6
+
+
+@dataclass(frozen=True)
 class RequirementsSheet:
     """Columns of the Requirements sheet: one row per component requirement, its cell under its output name.
 
@@ -184,6 +195,7 @@ class CyclesSheet:
 
 INPUTS = InputsSheet()
 MOTOR_TABLE = MotorTable()
+EFFICIENCY_TABLE = EfficiencyTable()
 REQUIREMENTS = RequirementsSheet()
 SUPPLIER = SupplierTable()
 CHECKS = ChecksSheet()

@@ -9,7 +9,6 @@ gets the same one-line error, naming the cell and the YAML key.
 
 from __future__ import annotations
 
-import json
 import os
 import re
 from pathlib import Path
@@ -23,7 +22,8 @@ from ..io import inputs as inputs_mod
 from ..io.cycle_data import BUNDLED
 from ..io.inputs import format_number
 from ..io.loader import from_data
-from .layout import CYCLES, INPUTS, MOTOR_TABLE, SHEET_CYCLES, SHEET_INPUTS, cell, letter
+from ..io.powertrain_inputs import MotorDatasheet
+from .layout import CYCLES, EFFICIENCY_TABLE, INPUTS, MOTOR_TABLE, SHEET_CYCLES, SHEET_INPUTS, cell, letter
 from .sheets.studies import read_definitions
 
 _CELL = re.compile(r"^\$?([A-Z]+)\$?(\d+)(?::\$?([A-Z]+)\$?(\d+))?$")
@@ -283,22 +283,13 @@ def read_raw(wb, source: str):
     extra = read_definitions(wb, value_of)
     if extra:
         data.setdefault("studies", {}).update(extra)
-    motor = _read_motor(wb, cells)
-    if motor is not None:
-        data["motor"] = motor
-    spec = text_of("powertrain_spec")
-    if spec is not None:                        # issue-12 blocks, kept as text (sheets/acceleration.py)
-        try:
-            blocks = json.loads(spec)
-        except (TypeError, ValueError):
-            raise InputError("powertrain_spec", "the cell is not the text evbook wrote (JSON of the motor "
-                                                "and acceleration blocks); rebuild from the YAML file",
-                             source=source) from None
-        for key, block in blocks.items():
-            if key == "acceleration":
-                data.setdefault("requirements", {})["acceleration"] = block
-            else:
-                data[key] = block
+    for block in inputs_mod.MOTOR_BLOCKS:        # datasheet motors and the motors per axle, from their cells
+        motor = _read_motor_block(wb, block, cells, source)
+        if motor is not None:
+            data[block] = motor
+    targets = _read_targets(wb, cells, source)
+    if targets:
+        data.setdefault("requirements", {})["acceleration"] = targets
     cycles, range_cycle = _read_cycles(wb, text_of)
     if cycles:
         data["cycles"] = cycles
@@ -331,31 +322,126 @@ def _read_cycles(wb, text_of):
     return out, (text_of("cycles_range_cycle") or None)
 
 
-def _read_motor(wb, cells):
-    refs = [name_ref(wb, n) for n in ("motor_speed", "motor_torque", "motor_efficiency")]
+def _read_scalar(wb, name, path, key, cells, source, required=True):
+    """An input row's value as typed (with its unit, for a quantity), found by the defined name of its SI
+    cell; ``cells[path]`` is set to its value cell. None for an absent optional input."""
+    ref = name_ref(wb, name)
+    if ref is None:
+        if required:
+            raise InputError(key, f"defined name {name} is missing or broken", source=source)
+        return None
+    sheet, _, row, _ = ref
+    value_col, unit_col = letter(INPUTS.value), letter(INPUTS.unit)
+    value, unit = wb[sheet][f"{value_col}{row}"].value, wb[sheet][f"{unit_col}{row}"].value
+    where = f"{sheet}!{value_col}{row}"
+    cells[path] = where
+    if value is None or (isinstance(value, str) and not value.strip()):
+        raise InputError(key, "the input cell is empty", line=where, source=source)
+    if isinstance(value, (bool, str)) or not unit:
+        return value
+    return f"{format_number(value)} {unit}"
+
+
+def _text_cell(wb, name):
+    ref = name_ref(wb, name)
+    return None if ref is None else wb[ref[0]][f"{ref[1]}{ref[2]}"].value
+
+
+def _read_motor_block(wb, block, cells, source):
+    """A motor block (``motor``, ``front_motor``, ``rear_motor``) from its cells: the datasheet form (input rows,
+    an efficiency table), or the table form (the motor table); None if the workbook has neither."""
+    gear = inputs_mod.axle_gear_fields(block) if block != "motor" else {}
+    if name_ref(wb, f"{block}_peak_torque") is None:
+        motor = _read_motor(wb, cells, block)
+    else:
+        fields = inputs_mod.motor_fields(block)
+        motor = {}
+        desc = _text_cell(wb, f"{block}_description")
+        if desc is not None:
+            motor["description"] = desc
+        for key in ("peak_torque", "peak_power", "max_speed"):
+            f = fields[key]
+            motor[key] = _read_scalar(wb, f.name, f.path, f.key, cells, source)
+        if name_ref(wb, f"{block}_efficiency_speed") is not None:
+            motor["efficiency"] = _read_efficiency_table(wb, block, cells)
+        else:
+            f = fields["efficiency"]
+            motor["efficiency"] = _read_scalar(wb, f.name, f.path, f.key, cells, source)
+    if motor is None:
+        return None
+    for key, f in gear.items():
+        value = _read_scalar(wb, f.name, f.path, f.key, cells, source, required=False)
+        if value is not None:
+            motor[key] = value
+    return motor
+
+
+def _read_efficiency_table(wb, block, cells):
+    """A datasheet motor's efficiency rows ``[["0 rpm", 0.85], ...]`` (speeds with their units as typed)."""
+    refs = [name_ref(wb, f"{block}_efficiency_speed"), name_ref(wb, f"{block}_efficiency")]
+    if any(r is None for r in refs) or refs[0][2:] != refs[1][2:]:
+        raise InputError(f"{block}.efficiency", f"the defined names {block}_efficiency_speed and {block}_efficiency "
+                                                "are missing or broken")
+    sheet, _, first, last = refs[0]
+    ws = wb[sheet]
+    c = EFFICIENCY_TABLE
+    speed, unit, eff = letter(c.speed), letter(c.unit), letter(c.efficiency)
+    rows = []
+    for i, row in enumerate(range(first, last + 1)):
+        v, u = ws[f"{speed}{row}"].value, ws[f"{unit}{row}"].value
+        typed = f"{format_number(v)} {u or ''}".strip() if isinstance(v, (int, float)) and not isinstance(v, bool) \
+            else v
+        rows.append([typed, ws[f"{eff}{row}"].value])
+        cells[(block, "efficiency", f"[{i}]")] = f"{sheet}!{speed}{row}:{eff}{row}"
+    cells[(block, "efficiency")] = f"{sheet}!{speed}{first}:{eff}{last}"
+    return rows
+
+
+def _read_targets(wb, cells, source):
+    """``requirements.acceleration`` from the targets' input rows (``<stem>_from``, ``_to``, ``_target``), in
+    the order of their rows on the Inputs sheet; [] when the workbook has none."""
+    found = []
+    for name in list(wb.defined_names):
+        if not (name.startswith("acceleration_") and name.endswith("_target")):
+            continue
+        ref = name_ref(wb, name)
+        if ref is not None and ref[0] == SHEET_INPUTS:
+            found.append((ref[2], name[:-len("_target")]))
+    out = []
+    for i, (_, stem) in enumerate(sorted(found)):
+        target = {}
+        for key in ("from", "to", "within"):
+            f = inputs_mod.target_fields(i, stem)[key]
+            target[key] = _read_scalar(wb, f.name, f.path, f.key, cells, source)
+        out.append(target)
+    return out
+
+
+def _read_motor(wb, cells, block="motor"):
+    refs = [name_ref(wb, f"{block}_{n}") for n in ("speed", "torque", "efficiency")]
     if all(r is None for r in refs):
         return None
     if any(r is None for r in refs):
-        raise InputError("motor.curve", "the defined names motor_speed, motor_torque, motor_efficiency are "
-                                        "missing or broken")
+        raise InputError(f"{block}.curve", f"the defined names {block}_speed, {block}_torque, {block}_efficiency "
+                                           "are missing or broken")
     sheet, _, first, last = refs[0]
     ws = wb[sheet]
     rows = []
     speed, torque, eff = (letter(c) for c in (MOTOR_TABLE.speed, MOTOR_TABLE.torque, MOTOR_TABLE.efficiency))
     for i, row in enumerate(range(first, last + 1)):
         rows.append([ws[f"{speed}{row}"].value, ws[f"{torque}{row}"].value, ws[f"{eff}{row}"].value])
-        cells[("motor", "curve", f"[{i}]")] = f"{sheet}!{speed}{row}:{eff}{row}"
-    cells[("motor", "curve")] = f"{sheet}!{speed}{first}:{eff}{last}"
+        cells[(block, "curve", f"[{i}]")] = f"{sheet}!{speed}{row}:{eff}{row}"
+    cells[(block, "curve")] = f"{sheet}!{speed}{first}:{eff}{last}"
     motor = {}
-    desc_ref = name_ref(wb, "motor_description")
-    if desc_ref is not None:
-        motor["description"] = wb[desc_ref[0]][f"{desc_ref[1]}{desc_ref[2]}"].value
+    desc = _text_cell(wb, f"{block}_description")
+    if desc is not None:
+        motor["description"] = desc
     for key in ("speed_unit", "torque_unit"):
-        ref = name_ref(wb, f"motor_{key}")
+        ref = name_ref(wb, f"{block}_{key}")
         if ref is None:
-            raise InputError(f"motor.{key}", f"defined name motor_{key} is missing or broken")
+            raise InputError(f"{block}.{key}", f"defined name {block}_{key} is missing or broken")
         motor[key] = wb[ref[0]][f"{ref[1]}{ref[2]}"].value
-        cells[("motor", key)] = f"{ref[0]}!{ref[1]}{ref[2]}"
+        cells[(block, key)] = f"{ref[0]}!{ref[1]}{ref[2]}"
     motor["curve"] = rows
     return motor
 
@@ -401,8 +487,19 @@ def input_differences(a: inputs_mod.Inputs, b: inputs_mod.Inputs) -> list:
         for attr in ("speed_unit", "torque_unit", "rows", "description"):
             if getattr(ma, attr) != getattr(mb, attr):
                 out.append(f"motor.{'curve' if attr == 'rows' else attr}")
-    pa, pb = a.powertrain_blocks, b.powertrain_blocks          # issue-12 blocks, as given
-    for key in sorted(set(pa) | set(pb)):
-        if json.dumps(pa.get(key), sort_keys=True) != json.dumps(pb.get(key), sort_keys=True):
-            out.append("requirements.acceleration" if key == "acceleration" else key)
+    for axle in sorted(set(a.motors) | set(b.motors)):     # what the items above do not hold: kinds, tables
+        xa, xb = a.motors.get(axle), b.motors.get(axle)
+        if xa is not None and xa is a.motor and xb is b.motor:
+            continue                                              # the paper's motor table, above
+        block = f"{axle}_motor" if a.si.get("vehicle_driven_axle") == "all" else "motor"
+        if type(xa) is not type(xb) or (isinstance(xa, inputs_mod.MotorCurve) and xa != xb) or (
+                isinstance(xa, MotorDatasheet) and not _same_tables(xa, xb)):
+            if block not in out:
+                out.append(block)
     return out
+
+
+def _same_tables(x, y) -> bool:
+    """Two datasheet motors differ only in the scalars that their input items hold."""
+    return (x.efficiency_typed, x.efficiency_value, x.description) == (y.efficiency_typed, y.efficiency_value,
+                                                                          y.description)

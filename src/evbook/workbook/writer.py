@@ -74,6 +74,9 @@ class Writer:
         self.ws_sweeps = book.add_sheet(SHEET_SWEEPS)
         self.ws_checks = book.add_sheet(SHEET_CHECKS)
         self.input_cells: dict = {}       # name -> (row, col) of the user's value cell
+        #: tables of the motor blocks besides the paper's motor table (a datasheet motor's efficiency over speed,
+        #: an axle's motor table): (label, defined name, SI values), watched by the staleness flag
+        self.motor_tables: list = []
         self.extra_sheets, self.extra_titles = [], {}
         if dynamic is not None:
             self.ws_dyn = book.add_sheet(SHEET_DYN)

@@ -1,19 +1,19 @@
-"""Acceleration targets on the Requirements sheet (issue 12; Python-computed).
+"""Acceleration targets on the Requirements sheet (Python-computed).
 
 One block per ``requirements.acceleration`` target (or the 0-60 mph shorthand):
 the simulated time ``acceleration_<from>_<to>_time`` [s], the margin and
-PASS/FAIL (live formulas over the target), and the smallest battery power
-[kW] and torque scale [-] that meet it (root finding, :mod:`evbook.physics.derive`).
+PASS/FAIL (live formulas over the target: the input cell
+``acceleration_<from>_<to>_target`` on the Inputs sheet, or
+``requirements_zero_to_sixty``), and the smallest battery power [kW] and
+torque scale [-] that meet it (root finding, :mod:`evbook.physics.derive`).
 The top speed, gear-ratio window and gradeability of every vehicle are in the
-derived block (:mod:`.derived`). The
-issue-12 input blocks (datasheet motors, a motor per axle, the targets) are
-kept as text in the cell named ``powertrain_spec`` so that the workbook reads
-back (``evbook build --from``, ``check``, ``export``).
+derived block (:mod:`.derived`). The motor blocks and the targets are input
+cells on the Inputs sheet (:func:`evbook.workbook.sheets.inputs.write_powertrain_inputs`),
+watched by the Dynamic sheet's staleness flag.
 """
 
 from __future__ import annotations
 
-import json
 import math
 
 from ...io.units import W_PER_HP
@@ -36,7 +36,7 @@ def write_acceleration(w, row: int) -> int:
     b, ws, acc, si, inp, c = w.b, w.ws_req, w.acceleration, w.si, w.inputs, REQUIREMENTS
     row += 1
     motors = ", ".join(f"{axle}: {kind} motor" for axle, kind in sorted(acc.kinds.items()))
-    ws.write_string(row, c.requirement, f"Acceleration targets (Python, eqs. 17-23 with the issue-12 powertrain: "
+    ws.write_string(row, c.requirement, f"Acceleration targets (Python, eqs. 17-23 with the powertrain: "
                     f"{motors}; driven axle {acc.axle}; rebuild after editing inputs)", b.f_subtitle)
     row += 1
     for col, h in enumerate(c.block_headers):
@@ -46,9 +46,11 @@ def write_acceleration(w, row: int) -> int:
     for res in acc.targets:
         t = res.target
         req = f"Acceleration {t.label}"
+        # the target's input cell (or the 0-60 mph shorthand requirements.zero_to_sixty)
+        within = f"{t.name[:-len('_time')]}_target" if inp.acceleration_given else "requirements_zero_to_sixty"
         # simulated time
         ws.write_string(row, c.requirement, req, b.f_text)
-        ws.write_number(row, c.target, t.within, b.f_python)
+        b.formula(ws, row, c.target, f"={within}", t.within, b.f_formula)
         ws.write_string(row, c.target_unit, "s", b.f_text)
         ws.write_string(row, c.component, f"Simulated time, full throttle  [{t.name}]", b.f_text)
         _value(b, ws, row, c.required, res.time, f"not reached: {res.reason}")
@@ -105,10 +107,4 @@ def write_acceleration(w, row: int) -> int:
                                 f"(motor.curve); this vehicle has {why}. Its acceleration is computed above "
                                 f"(evbook.physics.powertrain).", b.f_name)
         row += 1
-    # the issue-12 inputs as given, for the round trip (build --from, check, export)
-    row += 1
-    ws.write_string(row, c.requirement, "Powertrain inputs as given (datasheet motors, motors per axle, acceleration "
-                            "targets; read back by evbook build --from / check / export)", b.f_name)
-    ws.write_string(row, c.required, json.dumps(inp.powertrain_blocks, sort_keys=True), b.f_text)
-    b.define("powertrain_spec", SHEET_REQ, row, c.required, unit="text")
-    return row + 1
+    return row

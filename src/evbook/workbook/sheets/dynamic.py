@@ -9,26 +9,29 @@ soon as one of those inputs is edited.
 
 from __future__ import annotations
 
-import json
 import math
 
 from xlsxwriter.utility import xl_rowcol_to_cell
 
+from ...io.inputs import BlockField
 from ...io.units import M_PER_FT, MPS_PER_MPH, NM_PER_LBF_FT, RPM_PER_RAD_S, W_PER_HP
 from ...model.dynamic import TRACE_DT, DynamicResults, watched_inputs
 from ..layout import MOTOR_TABLE, SHEET_DYN, SHEET_INPUTS, SHEET_TRACE, SIMULATED_WITH
 from ..formula_meaning import constant
 
-def write_motor_inputs(w, row: int) -> int:
-    """The motor table on the Inputs sheet; names motor_speed, motor_torque, motor_efficiency."""
-    b, ws, motor = w.b, w.ws_inputs, w.inputs.motor
+def write_motor_inputs(w, row: int, motor=None, block: str = "motor") -> int:
+    """A motor table on the Inputs sheet: the paper's (``block`` ``motor``: names motor_speed, motor_torque,
+    motor_efficiency) or an axle's (``front_motor_speed``, ...); its SI columns are watched by the
+    staleness flag (``w.motor_tables``)."""
+    b, ws = w.b, w.ws_inputs
+    motor = w.inputs.motor if motor is None else motor
     row += 1
-    ws.write_string(row, 0, "motor.curve: full-load curve (paper Fig. 6; linear between rows, no torque "
+    ws.write_string(row, 0, f"{block}.curve: full-load curve (paper Fig. 6; linear between rows, no torque "
                     "beyond the last speed)", b.f_subtitle)
     row += 1
     if motor.description:
         ws.write_string(row, 0, motor.description, b.f_wrap)
-        b.define("motor_description", SHEET_INPUTS, row, 0, unit="text")
+        b.define(f"{block}_description", SHEET_INPUTS, row, 0, unit="text")
         ws.set_row(row, 45)
         row += 1
     heads = ["Row", "", f"Speed [{motor.speed_unit}]", f"Max torque [{motor.torque_unit}]", "Speed SI [rad/s]",
@@ -40,14 +43,14 @@ def write_motor_inputs(w, row: int) -> int:
     c = MOTOR_TABLE
     ws.write_string(row, c.speed, motor.speed_unit, b.f_text)
     ws.write_string(row, c.torque, motor.torque_unit, b.f_text)
-    b.define("motor_speed_unit", SHEET_INPUTS, row, c.speed, unit="text")
-    b.define("motor_torque_unit", SHEET_INPUTS, row, c.torque, unit="text")
+    b.define(f"{block}_speed_unit", SHEET_INPUTS, row, c.speed, unit="text")
+    b.define(f"{block}_torque_unit", SHEET_INPUTS, row, c.torque, unit="text")
     ws.write_string(row, c.efficiency, "-", b.f_text)
     row += 1
     first = row
     speed_si, torque_si = motor.speed, motor.torque
     for i, (sp, tq, eff) in enumerate(motor.rows):
-        ws.write_string(row, 0, f"motor.curve[{i}]", b.f_name)
+        ws.write_string(row, 0, f"{block}.curve[{i}]", b.f_name)
         for col, v in ((c.speed, sp), (c.torque, tq), (c.efficiency, eff)):
             ws.write_number(row, col, v, b.f_input)
         ws.data_validation(row, c.speed, row, c.torque, {"validate": "decimal", "criteria": ">=", "value": 0,
@@ -64,12 +67,17 @@ def write_motor_inputs(w, row: int) -> int:
                   b.f_formula_gen)
         row += 1
     last = row - 1
-    ws.write_comment(first, c.speed, "motor.curve: rows [speed, maximum torque, efficiency]; speeds increase from 0",
-                     {"x_scale": 2})
-    b.define("motor_speed", SHEET_INPUTS, first, c.speed_si, last, unit="rad/s")
-    b.define("motor_torque", SHEET_INPUTS, first, c.torque_si, last, unit="N*m")
-    b.define("motor_efficiency", SHEET_INPUTS, first, c.efficiency, last, unit="-")
-    w.motor_rows = (first, last)
+    ws.write_comment(first, c.speed, f"{block}.curve: rows [speed, maximum torque, efficiency]; speeds increase "
+                     "from 0", {"x_scale": 2})
+    b.define(f"{block}_speed", SHEET_INPUTS, first, c.speed_si, last, unit="rad/s")
+    b.define(f"{block}_torque", SHEET_INPUTS, first, c.torque_si, last, unit="N*m")
+    b.define(f"{block}_efficiency", SHEET_INPUTS, first, c.efficiency, last, unit="-")
+    if block == "motor":
+        w.motor_rows = (first, last)
+    else:                      # watched by the Dynamic sheet's staleness flag, like the paper's motor table
+        w.motor_tables += [(f"{block}.curve speeds", f"{block}_speed", motor.speed),
+                           (f"{block}.curve torques", f"{block}_torque", motor.torque),
+                           (f"{block}.curve efficiencies", f"{block}_efficiency", motor.efficiency)]
     return row
 
 
@@ -188,7 +196,9 @@ def _simulated_with(w, row, stale_row):
         ws.write_string(row, col, h, b.f_header)
     row += 1
     first = row
-    for name in tuple(watched_inputs(items)) + tuple(n for n in REBUILD_ONLY_INPUTS if n in items):
+    # the motor blocks' and acceleration targets' inputs (datasheet motors, a motor per axle and its gear)
+    blocks = tuple(n for n, it in items.items() if isinstance(it.field, BlockField))
+    for name in tuple(watched_inputs(items)) + blocks + tuple(n for n in REBUILD_ONLY_INPUTS if n in items):
         item = items[name]
         ws.write_string(row, c.key, item.field.key, b.f_text)
         sim = xl_rowcol_to_cell(row, c.value)
@@ -223,26 +233,17 @@ def _simulated_with(w, row, stale_row):
                       b.f_formula_gen)
         ws.write_string(row, 2, "as typed", b.f_text)
         row += 1
-    if w.inputs.motor is None:
-        # the issue-12 motor blocks (datasheet motors, a motor per axle) and targets: a copy of their text
-        spec = _powertrain_spec_text(w) if "powertrain_spec" in w.b.names else None
-        if spec is not None:
-            ws.write_string(row, c.key, "motor datasheets and acceleration targets (powertrain_spec, as typed; "
-                                        "copy at the right)", b.f_text)
-            ws.write_string(row, c.motor_copy, spec, b.f_python)
-            b.formula(ws, row, c.changed, f"=powertrain_spec<>{xl_rowcol_to_cell(row, c.motor_copy)}", False,
-                      b.f_formula_gen)
-            row += 1
     motor_items = () if w.inputs.motor is None else (
         ("motor.curve speeds", "motor_speed", w.inputs.motor.speed),
         ("motor.curve torques", "motor_torque", w.inputs.motor.torque),
         ("motor.curve efficiencies", "motor_efficiency", w.inputs.motor.efficiency))
+    # the tables of datasheet motors (efficiency over speed) and of the motors per axle
+    motor_items = tuple(motor_items) + tuple(getattr(w, "motor_tables", ()))
     # the motor table: copies of the SI columns
-    m_first, m_last = getattr(w, "motor_rows", (0, -1))
-    n = m_last - m_first + 1
-    for label, name, values in motor_items:
+    for k, (label, name, values) in enumerate(motor_items):
+        n = len(values)
         ws.write_string(row, c.key, f"{label} (table, {n} rows; copy at the right)", b.f_text)
-        col0 = c.motor_copy + ("motor_speed", "motor_torque", "motor_efficiency").index(name)
+        col0 = c.motor_copy + k
         ws.write_string(first - 1, col0, f"{name} simulated", b.f_header)
         for i, v in enumerate(values):
             ws.write_number(first + i, col0, float(v), b.f_python)
@@ -269,11 +270,6 @@ def _powertrain_words(dyn) -> str:
     if pt.axle == "all":
         return f"a motor per axle (front: {kinds['front']}, rear: {kinds['rear']}; each axle to its own tyre limit)"
     return f"a {kinds[pt.axle]} motor on the {pt.axle} axle"
-
-
-def _powertrain_spec_text(w):
-    """The text of the powertrain_spec cell (the issue-12 blocks as given, JSON)."""
-    return json.dumps(w.inputs.powertrain_blocks, sort_keys=True) if w.inputs.powertrain_blocks else None
 
 
 def _definition_value(w, name):

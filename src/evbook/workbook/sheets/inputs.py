@@ -1,6 +1,7 @@
 """The Inputs sheet: every input as typed (value, unit), its SI value under its defined name, the YAML key, the source.
 
-The motor table and the study definitions follow the inputs (:mod:`.dynamic`, :mod:`.studies`); `evbook build --from` reads them back (:mod:`evbook.workbook.readback`) through :data:`evbook.workbook.layout.INPUTS`.
+The motor blocks (datasheet motors, a motor per axle and its gear: every value an input row
+with its defined name; tables like the motor table), the acceleration targets, the paper's motor table and the study definitions follow the inputs (:mod:`.dynamic`, :mod:`.studies`); `evbook build --from` reads them back (:mod:`evbook.workbook.readback`) through :data:`evbook.workbook.layout.INPUTS`.
 """
 
 from __future__ import annotations
@@ -8,8 +9,8 @@ from __future__ import annotations
 
 from xlsxwriter.utility import xl_rowcol_to_cell
 
-from ...io.inputs import InputItem, describe_bounds
-from ..layout import INPUTS
+from ...io.inputs import AXLE_GEAR_KEYS, BlockField, InputItem, MotorCurve, describe_bounds
+from ..layout import EFFICIENCY_TABLE, INPUTS
 from ..layout import SHEET_INPUTS
 from .dynamic import write_motor_inputs
 from .studies import write_definitions
@@ -69,6 +70,8 @@ def write_inputs(w):
     section = None
     for item in w.inputs.all_items():
         f = item.field
+        if isinstance(f, BlockField):            # the motor blocks and targets: below, block by block
+            continue
         sec = f.path[0] if f.path[0] != "studies" else f"studies.{f.path[1]}"
         if sec != section:
             section = sec
@@ -76,6 +79,7 @@ def write_inputs(w):
             row += 1
         _input_row(w, row, item)
         row += 1
+    row = write_powertrain_inputs(w, row)
     if w.inputs.motor is not None:
         row = write_motor_inputs(w, row)
     if w.inputs.studies is not None:
@@ -109,3 +113,87 @@ def _input_row(w, row: int, item: InputItem):
     ws.write_string(row, c.source, f.source, b.f_text)
     b.define(item.name, SHEET_INPUTS, row, c.si, unit=item.si_unit)
     w.input_cells[item.name] = (row, c.value)
+
+
+def motor_blocks(inputs) -> list:
+    """``[(block, motor), ...]``: the motor blocks whose values are input rows (a datasheet ``motor``, or
+    ``front_motor`` and ``rear_motor`` in either form); the paper's motor table is not one of them."""
+    if inputs.si.get("vehicle_driven_axle") == "all":
+        return [(f"{axle}_motor", inputs.motors[axle]) for axle in ("front", "rear") if axle in inputs.motors]
+    if inputs.motor is None and inputs.motors:
+        return [("motor", next(iter(inputs.motors.values())))]
+    return []
+
+
+def write_powertrain_inputs(w, row: int) -> int:
+    """The motor blocks and the acceleration targets as input rows (value, unit, SI under its defined name)."""
+    b, ws, inp = w.b, w.ws_inputs, w.inputs
+    for block, motor in motor_blocks(inp):
+        items = inp.block_items(block)
+        table = isinstance(motor, MotorCurve)
+        ws.write_string(row, 0, f"{block}: " + ("motor table (rows below)" if table else
+                        "datasheet motor, T = min(peak_torque, peak_power / speed) up to max_speed"), b.f_subtitle)
+        row += 1
+        if not table and motor.description:
+            ws.write_string(row, 0, motor.description, b.f_wrap)
+            b.define(f"{block}_description", SHEET_INPUTS, row, 0, unit="text")
+            ws.set_row(row, 30)
+            row += 1
+        for key in ("peak_torque", "peak_power", "max_speed", "efficiency") + AXLE_GEAR_KEYS:
+            if key in items:
+                _input_row(w, row, items[key])
+                row += 1
+        if table:
+            row = write_motor_inputs(w, row, motor, block) + 1
+        elif motor.efficiency_typed is not None:
+            row = _efficiency_table(w, row, block, motor) + 1
+    if inp.acceleration_given:
+        targets: dict = {}
+        for (index, key), item in inp.block_items("acceleration").items():
+            targets.setdefault(index, {})[key] = item
+        for index in sorted(targets):
+            t = targets[index]
+            ws.write_string(row, 0, f"requirements.acceleration[{index}]: {t['from'].as_text} to {t['to'].as_text} "
+                            f"(named {t['within'].field.stem}_*)", b.f_subtitle)
+            row += 1
+            for key in ("from", "to", "within"):
+                _input_row(w, row, t[key])
+                row += 1
+    return row
+
+
+def _efficiency_table(w, row: int, block: str, motor) -> int:
+    """A datasheet motor's efficiency over speed: rows [speed as typed, its unit, SI, efficiency]."""
+    b, ws, c = w.b, w.ws_inputs, EFFICIENCY_TABLE
+    heads = {0: "Row", c.speed: "Speed (as given)", c.unit: "Unit (as given)", c.speed_si: "Speed SI [rad/s]",
+             c.efficiency: "Efficiency [-]"}
+    ws.write_string(row, 0, f"{block}.efficiency: over speed (linear between rows, held at the ends)", b.f_name)
+    row += 1
+    for col, h in heads.items():
+        ws.write_string(row, col, h, b.f_header)
+    row += 1
+    first = row
+    for i, ((value, unit, factor), si, eff) in enumerate(zip(motor.efficiency_typed, motor.efficiency_speed,
+                                                             motor.efficiency_value)):
+        ws.write_string(row, 0, f"{block}.efficiency[{i}]", b.f_name)
+        ws.write_number(row, c.speed, value, b.f_input)
+        ws.write_string(row, c.unit, unit, b.f_text)
+        speed = xl_rowcol_to_cell(row, c.speed)
+        b.formula(ws, row, c.speed_si, f"={speed}*{constant(factor, 15)}", float(si), b.f_formula_gen)
+        ws.write_number(row, c.efficiency, eff, b.f_input)
+        ws.data_validation(row, c.speed, row, c.speed, {
+            "validate": "decimal", "criteria": ">=", "value": 0, "error_title": "Invalid input",
+            "error_message": f"{block}.efficiency speeds must be >= 0 (in {unit}), increasing down the table"})
+        e = xl_rowcol_to_cell(row, c.efficiency)
+        ws.data_validation(row, c.efficiency, row, c.efficiency, {
+            "validate": "custom", "value": f"=AND(ISNUMBER({e}),{e}>0,{e}<=1)", "ignore_blank": False,
+            "error_title": "Invalid input", "error_message": f"{block}.efficiency must be in (0, 1]"})
+        row += 1
+    last = row - 1
+    ws.write_comment(first, c.speed, f"{block}.efficiency: rows [speed, efficiency]; speeds increase",
+                     {"x_scale": 2})
+    b.define(f"{block}_efficiency_speed", SHEET_INPUTS, first, c.speed_si, last, unit="rad/s")
+    b.define(f"{block}_efficiency", SHEET_INPUTS, first, c.efficiency, last, unit="-")
+    w.motor_tables += [(f"{block}.efficiency speeds", f"{block}_efficiency_speed", motor.efficiency_speed),
+                       (f"{block}.efficiency values", f"{block}_efficiency", motor.efficiency_value)]
+    return row
