@@ -322,13 +322,15 @@ def _read_cycles(wb, text_of):
     return out, (text_of("cycles_range_cycle") or None)
 
 
-def _read_scalar(wb, name, path, key, cells, source, required=True):
+def _read_scalar(wb, f, cells, source, required=True):
     """An input row's value as typed (with its unit, for a quantity), found by the defined name of its SI
-    cell; ``cells[path]`` is set to its value cell. None for an absent optional input."""
-    ref = name_ref(wb, name)
+    cell, as the inputs of the schema are read; ``cells[f.path]`` is set to its value cell. None for an
+    absent optional input."""
+    ref = name_ref(wb, f.name)
+    path, key = f.path, f.key
     if ref is None:
         if required:
-            raise InputError(key, f"defined name {name} is missing or broken", source=source)
+            raise InputError(key, f"defined name {f.name} is missing or broken", source=source)
         return None
     sheet, _, row, _ = ref
     value_col, unit_col = letter(INPUTS.value), letter(INPUTS.unit)
@@ -337,9 +339,9 @@ def _read_scalar(wb, name, path, key, cells, source, required=True):
     cells[path] = where
     if value is None or (isinstance(value, str) and not value.strip()):
         raise InputError(key, "the input cell is empty", line=where, source=source)
-    if isinstance(value, (bool, str)) or not unit:
+    if f.dimension in ("number", "count", "choice") or isinstance(value, bool):
         return value
-    return f"{format_number(value)} {unit}"
+    return f"{format_number(value)} {unit or ''}".strip()
 
 
 def _text_cell(wb, name):
@@ -361,16 +363,16 @@ def _read_motor_block(wb, block, cells, source):
             motor["description"] = desc
         for key in ("peak_torque", "peak_power", "max_speed"):
             f = fields[key]
-            motor[key] = _read_scalar(wb, f.name, f.path, f.key, cells, source)
+            motor[key] = _read_scalar(wb, f, cells, source)
         if name_ref(wb, f"{block}_efficiency_speed") is not None:
             motor["efficiency"] = _read_efficiency_table(wb, block, cells)
         else:
             f = fields["efficiency"]
-            motor["efficiency"] = _read_scalar(wb, f.name, f.path, f.key, cells, source)
+            motor["efficiency"] = _read_scalar(wb, f, cells, source)
     if motor is None:
         return None
     for key, f in gear.items():
-        value = _read_scalar(wb, f.name, f.path, f.key, cells, source, required=False)
+        value = _read_scalar(wb, f, cells, source, required=False)
         if value is not None:
             motor[key] = value
     return motor
@@ -412,7 +414,7 @@ def _read_targets(wb, cells, source):
         target = {}
         for key in ("from", "to", "within"):
             f = inputs_mod.target_fields(i, stem)[key]
-            target[key] = _read_scalar(wb, f.name, f.path, f.key, cells, source)
+            target[key] = _read_scalar(wb, f, cells, source)
         out.append(target)
     return out
 
