@@ -204,7 +204,7 @@ GRID_INPUTS = (
 #: The measured road load (vehicle.road_load), inputs of the 0-60 grid too for a vehicle that gives it
 #: instead of vehicle.drag_coefficient and vehicle.rolling_resistance_coefficient.
 #: Inputs of the range model (eqs. 6-16) and nothing else: all four or none (none only with a motor, a
-#: dynamics-only study; issue 12 item 6). The loader enforces it (``loader._check_range``).
+#: dynamics-only study). The loader enforces it (``loader._check_range``).
 RANGE_INPUTS = ("battery_specific_energy", "requirements_range", "requirements_range_speed",
                 "requirements_average_grade")
 
@@ -277,7 +277,8 @@ class Inputs:
     source: str | None = None
 
     motor: "MotorCurve | None" = None    # the motor table of a one-motor vehicle (the paper's Dynamic sheets)
-    #: motors by axle ("front"/"rear"): MotorCurve or io.powertrain_inputs.MotorDatasheet (issue 12)
+    #: motors by axle ("front"/"rear"): MotorCurve or io.powertrain_inputs.MotorDatasheet (datasheet motors,
+    #: a motor per axle); a datasheet motor's scalars are also items (io.inputs.BlockField), its values here
     motors: dict = field(default_factory=dict)
     #: requirements.acceleration (io.powertrain_inputs.AccelerationTarget), as given, or the 0-60 mph shorthand
     #: of requirements.zero_to_sixty when the file uses the other powertrain forms; () otherwise

@@ -9,6 +9,7 @@ gets the same one-line error, naming the cell and the YAML key.
 
 from __future__ import annotations
 
+import json
 import os
 import re
 from pathlib import Path
@@ -290,6 +291,7 @@ def read_raw(wb, source: str):
     targets = _read_targets(wb, cells, source)
     if targets:
         data.setdefault("requirements", {})["acceleration"] = targets
+    _read_older_spec(wb, text_of, data, source)
     cycles, range_cycle = _read_cycles(wb, text_of)
     if cycles:
         data["cycles"] = cycles
@@ -298,6 +300,25 @@ def read_raw(wb, source: str):
         data.setdefault("requirements", {})["range_cycle"] = range_cycle
         cells[("requirements", "range_cycle")] = f"{SHEET_CYCLES}!{cell(CYCLES.list_row, CYCLES.range_cycle_col)}"
     return data, cells
+
+
+def _read_older_spec(wb, text_of, data, source):
+    """A workbook of an older evbook kept its datasheet motors, motors per axle and acceleration targets
+    as one text cell (JSON) named ``powertrain_spec``: read those blocks from it where no cells hold them."""
+    spec = text_of("powertrain_spec")
+    if spec is None:
+        return
+    try:
+        blocks = json.loads(spec)
+        assert isinstance(blocks, dict)
+    except (TypeError, ValueError, AssertionError):
+        raise InputError("powertrain_spec", "the cell is not the text evbook wrote (JSON of the motor and "
+                                            "acceleration blocks); rebuild from the YAML file", source=source) from None
+    for key, block in blocks.items():
+        if key == "acceleration":
+            data.setdefault("requirements", {}).setdefault("acceleration", block)
+        elif key not in data:
+            data[key] = block
 
 
 def _read_cycles(wb, text_of):

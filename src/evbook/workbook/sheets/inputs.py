@@ -10,7 +10,7 @@ from __future__ import annotations
 from xlsxwriter.utility import xl_rowcol_to_cell
 
 from ...io.inputs import AXLE_GEAR_KEYS, BlockField, InputItem, MotorCurve, describe_bounds
-from ..layout import EFFICIENCY_TABLE, INPUTS
+from ..layout import EFFICIENCY_TABLE, INPUTS, MOTOR_TABLE
 from ..layout import SHEET_INPUTS
 from .dynamic import write_motor_inputs
 from .studies import write_definitions
@@ -128,6 +128,8 @@ def motor_blocks(inputs) -> list:
 def write_powertrain_inputs(w, row: int) -> int:
     """The motor blocks and the acceleration targets as input rows (value, unit, SI under its defined name)."""
     b, ws, inp = w.b, w.ws_inputs, w.inputs
+    # cells no live formula reads (the motors, the targets' speeds): coloured rebuild-only, as the motor table
+    extra = b.rebuild_only_extra = getattr(b, "rebuild_only_extra", [])
     for block, motor in motor_blocks(inp):
         items = inp.block_items(block)
         table = isinstance(motor, MotorCurve)
@@ -142,11 +144,20 @@ def write_powertrain_inputs(w, row: int) -> int:
         for key in ("peak_torque", "peak_power", "max_speed", "efficiency") + AXLE_GEAR_KEYS:
             if key in items:
                 _input_row(w, row, items[key])
+                extra.append((SHEET_INPUTS, row, INPUTS.value))
                 row += 1
         if table:
-            row = write_motor_inputs(w, row, motor, block) + 1
+            row = write_motor_inputs(w, row, motor, block)
+            first, last = row - len(motor.rows), row - 1
+            extra += [(SHEET_INPUTS, r, c) for r in range(first, last + 1)
+                      for c in (MOTOR_TABLE.speed, MOTOR_TABLE.torque, MOTOR_TABLE.efficiency)]
+            row += 1
         elif motor.efficiency_typed is not None:
-            row = _efficiency_table(w, row, block, motor) + 1
+            row = _efficiency_table(w, row, block, motor)
+            first = row - len(motor.efficiency_typed)
+            extra += [(SHEET_INPUTS, r, c) for r in range(first, row)
+                      for c in (EFFICIENCY_TABLE.speed, EFFICIENCY_TABLE.efficiency)]
+            row += 1
     if inp.acceleration_given:
         targets: dict = {}
         for (index, key), item in inp.block_items("acceleration").items():
@@ -158,6 +169,8 @@ def write_powertrain_inputs(w, row: int) -> int:
             row += 1
             for key in ("from", "to", "within"):
                 _input_row(w, row, t[key])
+                if key != "within":          # the time is live: the block's margin and PASS/FAIL follow it
+                    extra.append((SHEET_INPUTS, row, INPUTS.value))
                 row += 1
     return row
 

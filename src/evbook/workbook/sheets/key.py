@@ -71,6 +71,7 @@ def write_key(w):
     ws.write_string(row, 0, "rebuild-only input", b.wb.add_format({"bg_color": REBUILD_FILL,
                                                                    "font_color": COLOURS["input_font"]}))
     ws.write_string(row, 1, "An input that takes effect only on a rebuild (blue on orange): the motor table, the "
+                    "values of datasheet motors and motors per axle, the speeds of acceleration targets, the "
                     "table lengths (points) and the studies.sweeps / studies.sensitivity definitions. Editing "
                     "one marks the Python results stale.", b.f_text)
     row += 1
