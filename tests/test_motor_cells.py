@@ -159,6 +159,13 @@ def test_a_bad_edit_is_one_line_naming_the_cell_exit_2(books, tmp_path, name, va
     assert res.exit_code == 1 and f"invalid input: {cell}: {words}" in res.output, res.output
 
 
+def test_a_max_speed_below_the_base_speed_fails_its_live_check(books, tmp_path):
+    # 74 kW / 255 N*m = 290.2 rad/s = 2771 rpm: 1000 rpm is below it
+    book, _ = _edit(books["ioniq5_awd"], tmp_path / "slow.xlsx", "front_motor_max_speed", 1000)
+    res = run("check", book)
+    assert "check FALSE" in res.output and "front_motor: max_speed above the base speed" in res.output, res.output
+
+
 def _status(wb, time_name):
     """The PASS/FAIL cell of an acceleration target (the row of its simulated time)."""
     sheet, _, row, _ = name_ref(wb, time_name)

@@ -76,6 +76,15 @@ def write_checks(w):
         checks.append((f"Input {item.field.key} is valid", _validity_formula(item.name, item.field, unit_cell,
                                                                               item.unit),
                        _validity_value(item), what))
+    for block in ("motor", "front_motor", "rear_motor"):         # a datasheet motor's speeds, as the loader
+        names = [f"{block}_{k}" for k in ("max_speed", "peak_power", "peak_torque")]
+        if all(n in w.si for n in names):
+            speed, power, torque = names
+            checks.append((f"{block}: max_speed above the base speed peak_power / peak_torque",
+                           f"=IF(AND(ISNUMBER({speed}),ISNUMBER({power}),ISNUMBER({torque}),N({torque})>0),"
+                           f"{power}/{torque}<{speed},FALSE)",
+                           w.si[power] / w.si[torque] < w.si[speed],
+                           f"{block}.max_speed must exceed the base speed {block}.peak_power / {block}.peak_torque"))
     closes = steady.closures(w.si, w.model) if w.inputs.has_range else None
     if w.measured_road_load:
         checks.append(("Measured road load A + B V + C V^2 is positive at every speed",
