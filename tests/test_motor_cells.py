@@ -381,3 +381,24 @@ def test_libreoffice_edit_of_a_target_flips_the_live_verdict(lo_saves):
     res = run("check", book)
     assert res.exit_code == 1 and "requirements.acceleration[0].within  6.5 s → 7.5 s" in res.output, res.output
     assert "stale" in res.output and "problem" not in res.output
+
+
+def test_an_older_workbook_with_the_blocks_as_text_still_reads_back(books, tmp_path):
+    """Older evbook kept these blocks as JSON text in one cell named powertrain_spec (no input cells)."""
+    import json
+
+    from openpyxl.workbook.defined_name import DefinedName
+
+    wb = openpyxl.load_workbook(books["ioniq5_awd"])
+    for name in [n for n in wb.defined_names if n.startswith(("front_motor_", "rear_motor_", "acceleration_"))
+                 and name_ref(wb, n)[0] == "Inputs"]:
+        del wb.defined_names[name]
+    d = data("ioniq5_awd")
+    spec = {"front_motor": d["front_motor"], "rear_motor": d["rear_motor"],
+            "acceleration": d["requirements"]["acceleration"]}
+    wb["Requirements"]["E200"] = json.dumps(spec, sort_keys=True)
+    wb.defined_names["powertrain_spec"] = DefinedName("powertrain_spec", attr_text="'Requirements'!$E$200")
+    older = tmp_path / "older.xlsx"
+    wb.save(older)
+    back, typed = read_inputs(older), load(TEMPLATES["ioniq5_awd"])
+    assert back.motors == typed.motors and back.acceleration == typed.acceleration and back.si == typed.si
