@@ -334,7 +334,7 @@ def _load_motors(data, inputs: Inputs, lines, err):
         def make_item(f, raw):
             return _item(f, raw, lines.get(f.path), err)
 
-        inputs.acceleration, items = powertrain_inputs.load_targets(
+        inputs.acceleration, items = powertrain_inputs.load_target_items(
             req["acceleration"], ("requirements", "acceleration"), err, make_item)
         for it in items:
             inputs.items[it.name] = it

@@ -33,7 +33,7 @@ import re
 from dataclasses import dataclass, replace
 from difflib import get_close_matches
 
-from .inputs import AXLE_GEAR_KEYS, motor_fields, target_fields
+from .inputs import AXLE_GEAR_KEYS, InputItem, check_bounds, format_number, motor_fields, target_fields
 from .limits import MAX_DESCRIPTION_CHARS, MAX_MOTOR_ROWS, text_problem
 from .units import UnitProblem, parse_quantity
 
@@ -191,7 +191,23 @@ def description(block, path, err):
     return desc
 
 
-def load_targets(raw, path, err, make_item) -> tuple:
+def load_targets(raw, path, err) -> tuple:
+    """``requirements.acceleration``: a tuple of :class:`AccelerationTarget` (units and bounds checked)."""
+    return load_target_items(raw, path, err, lambda f, value: _quantity_item(f, value, err))[0]
+
+
+def _quantity_item(f, raw, err) -> InputItem:
+    """A quantity input item with its unit and bounds checked (the loader's ``make_item`` adds the
+    plausibility and unit-text checks)."""
+    try:
+        q = parse_quantity(raw, f.dimension)
+    except UnitProblem as exc:
+        raise err(f.path, str(exc)) from None
+    check_bounds(f, q.si, f"{format_number(q.value)} {q.unit}", f.path, err)
+    return InputItem(f, q.value, q.unit, q.si, factor=q.factor, slope=q.slope)
+
+
+def load_target_items(raw, path, err, make_item) -> tuple:
     """``requirements.acceleration``: a tuple of :class:`AccelerationTarget`, and the targets' input items
     (``from``, ``to`` and ``within`` of each; ``make_item`` as in :func:`load_datasheet_motor`)."""
     if not isinstance(raw, list) or not raw:
