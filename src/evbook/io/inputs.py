@@ -280,8 +280,8 @@ class Inputs:
     #: motors by axle ("front"/"rear"): MotorCurve or io.powertrain_inputs.MotorDatasheet (datasheet motors,
     #: a motor per axle); a datasheet motor's scalars are also items (io.inputs.BlockField), its values here
     motors: dict = field(default_factory=dict)
-    #: requirements.acceleration (io.powertrain_inputs.AccelerationTarget), as given, or the 0-60 mph shorthand
-    #: of requirements.zero_to_sixty when the file uses the other powertrain forms; () otherwise
+    #: requirements.acceleration (io.powertrain_inputs.AccelerationTarget), as given; () if absent (the 0-60 mph
+    #: requirements.zero_to_sixty is the derived block's target)
     acceleration: tuple = ()
     studies: object = None            # evbook.io.studies.StudySpecs
     warnings: list = field(default_factory=list)   # things skipped, for the build to report
@@ -297,8 +297,7 @@ class Inputs:
 
     @property
     def acceleration_given(self) -> bool:
-        """Whether the file gives requirements.acceleration (its targets are input cells), rather than
-        leaving the 0-60 mph shorthand of requirements.zero_to_sixty."""
+        """Whether the file gives requirements.acceleration (its targets are input items and cells)."""
         return any(isinstance(it.field, BlockField) and it.field.block == "acceleration"
                    for it in self.items.values())
 

@@ -1,11 +1,9 @@
 """Acceleration targets on the Requirements sheet (Python-computed).
 
-One block per ``requirements.acceleration`` target (or the 0-60 mph shorthand):
-the simulated time ``acceleration_<from>_<to>_time`` [s], the margin and
-PASS/FAIL (live formulas over the target: the input cell
-``acceleration_<from>_<to>_target`` on the Inputs sheet, or
-``requirements_zero_to_sixty``), and the smallest battery power [kW] and
-torque scale [-] that meet it (root finding, :mod:`evbook.physics.derive`).
+One block per ``requirements.acceleration`` target: the simulated time
+``acceleration_<from>_<to>_time`` [s], the margin and PASS/FAIL (live formulas
+over the target's input cell ``acceleration_<from>_<to>_target`` on the Inputs
+sheet), and the smallest battery power [kW] and torque scale [-] that meet it (root finding, :mod:`evbook.physics.derive`).
 The top speed, gear-ratio window and gradeability of every vehicle are in the
 derived block (:mod:`.derived`). The motor blocks and the targets are input
 cells on the Inputs sheet (:func:`evbook.workbook.sheets.inputs.write_powertrain_inputs`),
@@ -33,7 +31,7 @@ def _value(b, ws, row, col, v, text):
 
 def write_acceleration(w, row: int) -> int:
     """Write the acceleration block from ``row`` on the Requirements sheet; return the next free row."""
-    b, ws, acc, si, inp, c = w.b, w.ws_req, w.acceleration, w.si, w.inputs, REQUIREMENTS
+    b, ws, acc, si, c = w.b, w.ws_req, w.acceleration, w.si, REQUIREMENTS
     row += 1
     motors = ", ".join(f"{axle}: {kind} motor" for axle, kind in sorted(acc.kinds.items()))
     ws.write_string(row, c.requirement, f"Acceleration targets (Python, eqs. 17-23 with the powertrain: "
@@ -46,8 +44,7 @@ def write_acceleration(w, row: int) -> int:
     for res in acc.targets:
         t = res.target
         req = f"Acceleration {t.label}"
-        # the target's input cell (or the 0-60 mph shorthand requirements.zero_to_sixty)
-        within = f"{t.name[:-len('_time')]}_target" if inp.acceleration_given else "requirements_zero_to_sixty"
+        within = f"{t.name[:-len('_time')]}_target"       # the target's input cell (Inputs sheet)
         # simulated time
         ws.write_string(row, c.requirement, req, b.f_text)
         b.formula(ws, row, c.target, f"={within}", t.within, b.f_formula)
