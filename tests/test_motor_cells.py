@@ -240,6 +240,15 @@ def test_per_axle_gears_are_cells_and_round_trip(tmp_path):
     rebuilt = tmp_path / "rebuilt.xlsx"
     assert run("build", "--from", edited, "-o", rebuilt).exit_code == 0
     assert read_inputs(rebuilt).si["rear_motor_gear_ratio"] == 12
+    # the same workbook as the YAML with 12 typed, and not that of the file's 11.2: the run reads the cell
+    d = _awd_with_gears()
+    d["rear_motor"]["gear_ratio"] = 12
+    ref = tmp_path / "ref.xlsx"
+    assert run("build", write(tmp_path / "g12.yaml", d), "-o", ref).exit_code == 0
+    res = run("diff", ref, rebuilt)
+    assert res.exit_code == 0, res.output
+    res = run("diff", book, rebuilt)
+    assert res.exit_code == 1 and "zero_to_sixty_time" in res.output, res.output
 
 
 @pytest.mark.parametrize("change, key, words", [
