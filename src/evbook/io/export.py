@@ -86,6 +86,9 @@ def to_yaml(inp: inputs_mod.Inputs, header: str | None = None) -> str:
         return dumper.represent_sequence("tag:yaml.org,2002:seq", data, flow_style=flow)
 
     Dumper.add_representer(list, represent_list)
+    # text kept as written by the loader (evbook.io.inputs.AmbiguousText) is text; the representer quotes it
+    # where a YAML 1.1 reader would take it for something else ('2021-03-04', 'yes')
+    Dumper.add_multi_representer(str, yaml.representer.SafeRepresenter.represent_str)
     text = yaml.dump(to_data(inp), Dumper=Dumper, sort_keys=False, allow_unicode=True, width=100)
     if header:
         text = "".join(f"# {line}\n" for line in header.splitlines()) + text

@@ -13,6 +13,7 @@ Each input has a *name*: its YAML path joined by underscores
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -224,6 +225,10 @@ TOP_LEVEL = {"name", "notes", *SECTIONS, "motor", "front_motor", "rear_motor", "
 REQUIREMENT_LISTS = ("acceleration",)
 #: Keys of a section that are not scalar fields (validated by their own loader).
 SPECIAL_KEYS = {"requirements": ("range_cycle",)}
+#: Keys whose value is free text: the loader gives them the text of the YAML scalar exactly as written, never
+#: a number YAML would make of it (``name: 2021`` is the name "2021"). ``[*]`` stands for any list index.
+TEXT_PATHS = (("name",), ("notes",), ("motor", "description"), ("front_motor", "description"),
+              ("rear_motor", "description"), ("studies", "sweeps", "[*]", "name"), ("cycles", "[*]", "source"))
 MAX_FIG2_RANGES = 8
 
 
@@ -382,16 +387,35 @@ def range_field(k: int) -> RangeField:
                       f"{P} Fig. 2", f"Driving range of curve {k} of Fig. 2", index=k, **POS)
 
 
+class AmbiguousText(str):
+    """A plain YAML scalar that evbook reads as text, but that YAML 1.1 would read as something else.
+
+    ``2021-03-04`` (a date), ``yes`` (a boolean), ``1:30`` (the sexagesimal 90), ``0x1F``, ``017`` (octal
+    15), ``1_000``, ``.inf``: the loader (:mod:`evbook.io.loader`) keeps each as the text written, and a
+    number refuses it (:func:`plain_number` gives None), saying in :attr:`yaml11` what YAML 1.1 would
+    have made of it. (A key of :data:`TEXT_PATHS` gets a plain ``str`` of the text.)
+    """
+
+    yaml11: str = ""
+
+
+_DECIMAL = re.compile(r"^[-+]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][-+]?[0-9]+)?$")
+
+
 def plain_number(raw):
+    """``raw`` as a number if it is one as written (a YAML or cell number, or decimal digits), else None.
+
+    Text is a number only in ASCII decimal digits (``"10"``, ``"1.5e3"``); not ``1_000``, ``0x1F``, other
+    scripts' digits, ``inf``, or a plain YAML scalar that YAML 1.1 reads otherwise (:class:`AmbiguousText`).
+    """
     if isinstance(raw, bool):
         return None
     if isinstance(raw, (int, float)):
         return raw if math.isfinite(raw) else None
     if isinstance(raw, str):
-        try:
-            v = float(raw.strip())
-        except ValueError:
+        if isinstance(raw, AmbiguousText) or not _DECIMAL.match(raw.strip()):
             return None
+        v = float(raw.strip())
         return v if math.isfinite(v) else None
     return None
 

@@ -147,7 +147,7 @@ def scan_yaml(text: str, source: str):
     # per open mapping: True while the next scalar is a key
     key_next: list = []
     try:
-        for ev in yaml.parse(text, Loader=yaml.SafeLoader):
+        for ev in yaml.parse(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader)):   # libyaml: ~5x faster
             if isinstance(ev, yaml.AliasEvent):
                 raise refuse(ev, f"YAML aliases (*{ev.anchor}) are not allowed in an input file: write the value out")
             if isinstance(ev, (yaml.ScalarEvent, yaml.MappingStartEvent, yaml.SequenceStartEvent)):

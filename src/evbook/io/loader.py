@@ -10,13 +10,14 @@ imports the physics.
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 from ..errors import InputError
 from . import powertrain_inputs, studies
 from .cycle_data import load_cycles
-from .inputs import (FIELDS, MOTOR_KEYS, REQUIREMENT_LISTS, SECTIONS, SPECIAL_KEYS, STUDY_DEFAULTS, STUDY_FIELDS, TOP_LEVEL,
-                     MAX_FIG2_RANGES, RANGE_INPUTS,
+from .inputs import (FIELDS, MOTOR_KEYS, REQUIREMENT_LISTS, SECTIONS, SPECIAL_KEYS, STUDY_DEFAULTS, STUDY_FIELDS, TEXT_PATHS, TOP_LEVEL,
+                     MAX_FIG2_RANGES, RANGE_INPUTS, AmbiguousText,
                      Field, InputItem, Inputs, MotorCurve, check_bounds, format_number, key_text, plain_number,
                      range_field, rear_drive_possible, suggest)
 from .limits import (MAX_DESCRIPTION_CHARS, MAX_MOTOR_ROWS, MAX_NAME_CHARS, MAX_NOTES_CHARS, MOTOR_MAX_SPEED,
@@ -64,7 +65,8 @@ def _load_motor(block, lines, err, path=("motor",)):
         nums = [plain_number(v) for v in row]
         for what, v, raw in zip(("speed", "torque", "efficiency"), nums, row):
             if v is None:
-                raise err(rpath, f"{what} must be a plain number in the table's unit, got {raw!r}")
+                raise err(rpath, f"{what} must be a plain number in the table's unit, got {raw!r}"
+                                 f"{yaml11_hint(raw, number=True)}")
         speed, torque, eff = (float(v) for v in nums)
         if speed < 0:
             raise err(rpath, "speed must be >= 0")
@@ -95,17 +97,72 @@ def _load_motor(block, lines, err, path=("motor",)):
 # ---------------------------------------------------------------------------
 # YAML with line numbers
 # ---------------------------------------------------------------------------
+def _yaml11_reading(value: str) -> str | None:
+    """What a YAML 1.1 reader (PyYAML's SafeLoader) makes of the plain scalar ``value``, if not text."""
+    import yaml
+
+    global _YAML11, _YAML11_CONSTRUCTOR
+    if _YAML11 is None:
+        _YAML11, _YAML11_CONSTRUCTOR = yaml.resolver.Resolver(), yaml.SafeLoader("")
+    tag = _YAML11.resolve(yaml.ScalarNode, value, (True, False))
+    kind = tag.rsplit(":", 1)[-1]
+    if kind not in ("bool", "int", "float", "timestamp"):
+        return None
+    try:
+        got = getattr(yaml.constructor.SafeConstructor, f"construct_yaml_{kind}")(
+            _YAML11_CONSTRUCTOR, yaml.ScalarNode(tag, value))
+    except Exception:          # an impossible date: PyYAML's own reader fails on it
+        return "a date (and fails: there is no such day)" if kind == "timestamp" else f"a {kind}"
+    if kind == "bool":
+        return f"the boolean {'true' if got else 'false'}"
+    if kind == "timestamp":
+        return f"the date {got.isoformat()}"
+    return f"the number {got!r}"
+
+
+def _make_loader():
+    import yaml
+
+    base = getattr(yaml, "CSafeLoader", None) or yaml.SafeLoader   # libyaml where built: ~5x faster
+
+    class Loader(base):
+        """A safe YAML loader that reads plain scalars as YAML 1.2's core schema, decimal only.
+
+        Implicitly resolved: null (``~``, ``null``, nothing), decimal integers (``-12``) and decimal
+        fractions (``0.45``, ``1.5e+3``), each a form PyYAML's YAML 1.1 resolver reads alike. Everything
+        else is text as written: dates, YAML 1.1 booleans (``yes``, ``on``, ``true``), sexagesimal
+        (``1:30``), hexadecimal, octal and binary numbers, underscores (``1_000``), ``.inf`` and ``.nan``
+        (those YAML 1.1 reads otherwise become :class:`AmbiguousText`, see :func:`_compose`).
+        """
+
+        yaml_implicit_resolvers: dict = {}
+
+    Loader.add_implicit_resolver("tag:yaml.org,2002:null", re.compile(r"^(?:~|null|Null|NULL|)$"),
+                                 ["~", "n", "N", ""])
+    Loader.add_implicit_resolver("tag:yaml.org,2002:int", re.compile(r"^[-+]?(?:0|[1-9][0-9]*)$"),
+                                 list("-+0123456789"))
+    Loader.add_implicit_resolver("tag:yaml.org,2002:float",
+                                 re.compile(r"^(?:[-+]?[0-9]+\.[0-9]*(?:[eE][-+][0-9]+)?|\.[0-9]+(?:[eE][-+][0-9]+)?)$"),
+                                 list("-+0123456789."))
+    return Loader
+
+
 def _compose(text: str, source: str):
     """Parse YAML text into (plain data, {key path: line}).
 
     :func:`evbook.io.limits.scan_yaml` first refuses aliases, anchors, tags,
-    merge keys, deep nesting and too many nodes on the event stream.
+    merge keys, deep nesting and too many nodes on the event stream. Plain
+    scalars are read by :class:`Loader`'s rules; a key of
+    :data:`evbook.io.inputs.TEXT_PATHS` gets the scalar's text as written.
     """
     import yaml
 
+    global _LOADER
+    if _LOADER is None:
+        _LOADER = _make_loader()
     scan_yaml(text, source)
     try:
-        loader = yaml.SafeLoader(text)
+        loader = _LOADER(text)
         try:
             root = loader.get_single_node()
         finally:
@@ -116,17 +173,33 @@ def _compose(text: str, source: str):
         problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
         raise InputError("", f"malformed YAML: {problem}", line=line, source=source) from None
     lines: dict = {}
-    constructor = yaml.SafeLoader("")
+    constructor = _LOADER("")
+    # a plain scalar's style is None (PyYAML) or '' (libyaml)
+    str_tag, null_tag = "tag:yaml.org,2002:str", "tag:yaml.org,2002:null"
+
+    def scalar(node, path):
+        if _is_text_path(path) and node.tag != null_tag:
+            return node.value                       # the text as written, whatever it looks like
+        if node.tag == str_tag and not node.style and (reading := _yaml11_reading(node.value)):
+            out = AmbiguousText(node.value)
+            out.yaml11 = reading
+            return out
+        try:
+            return constructor.construct_object(node, deep=True)
+        except (yaml.YAMLError, ValueError, TypeError, OverflowError) as exc:
+            raise InputError(".".join(path), f"cannot read value: {' '.join(str(exc).split())}", line=lines[path],
+                             source=source) from None
 
     def walk(node, path):
         lines[path] = node.start_mark.line + 1
         if isinstance(node, yaml.MappingNode):
             out = {}
             for knode, vnode in node.value:
-                key = constructor.construct_object(knode, deep=True)
+                key = scalar(knode, ()) if isinstance(knode, yaml.ScalarNode) else None
                 if not isinstance(key, str):
-                    raise InputError(".".join(path + (str(key),)), "keys must be text",
-                                     line=knode.start_mark.line + 1, source=source)
+                    raise InputError(".".join(path + (str(key if key is not None else knode.value),)),
+                                     "keys must be text", line=knode.start_mark.line + 1, source=source)
+                key = str(key)
                 if key in out:
                     raise InputError(".".join(path + (key,)), "duplicate key",
                                      line=knode.start_mark.line + 1, source=source)
@@ -135,14 +208,24 @@ def _compose(text: str, source: str):
             return out
         if isinstance(node, yaml.SequenceNode):
             return [walk(v, path + (f"[{i}]",)) for i, v in enumerate(node.value)]
-        try:
-            return constructor.construct_object(node, deep=True)
-        except yaml.YAMLError as exc:
-            raise InputError(".".join(path), f"cannot read value: {exc}", line=lines[path], source=source) from None
+        return scalar(node, path)
 
     if root is None:
         raise InputError("", "the input file is empty", source=source)
     return walk(root, ()), lines
+
+
+_LOADER = None
+_YAML11 = None
+_YAML11_CONSTRUCTOR = None
+
+
+def _is_text_path(path: tuple) -> bool:
+    for pattern in TEXT_PATHS:
+        if len(pattern) == len(path) and all(p == "[*]" and k.startswith("[") or p == k
+                                             for p, k in zip(pattern, path)):
+            return True
+    return False
 
 
 def load(path) -> Inputs:
@@ -181,7 +264,8 @@ def from_data(data, lines=None, source=None, base_dir=None) -> Inputs:
             raise err((key,), f"unknown section{suggest(key, TOP_LEVEL)}")
     name = data.get("name")
     if name is None:
-        raise err(("name",), "missing required key")
+        raise err(("name",), "has no value (YAML reads ~, null and nothing as no value; quote a name that is one of "
+                             "those)" if "name" in data else "missing required key")
     if not isinstance(name, str) or not name.strip():
         raise err(("name",), "must be a non-empty text")
     notes = data.get("notes")
@@ -241,6 +325,13 @@ def from_data(data, lines=None, source=None, base_dir=None) -> Inputs:
     inputs.cycles, inputs.cycle_specs, inputs.range_cycle = load_cycles(
         data.get("cycles"), data["requirements"].get("range_cycle"), err, base_dir)
     return inputs
+
+
+def yaml11_hint(raw, number: bool = False) -> str:
+    """`` (YAML 1.1 would read it as ...)`` for a value that a YAML 1.1 reader would not take as text, else ''."""
+    if not (isinstance(raw, AmbiguousText) and raw.yaml11):
+        return ""
+    return f" (YAML 1.1 would read it as {raw.yaml11}{'; write the number in decimal digits' if number else ''})"
 
 
 def _any_motor(block, path, lines, err):
@@ -401,7 +492,7 @@ def _item(f: Field, raw, line, err) -> InputItem:
     if f.dimension in ("number", "count"):
         value = plain_number(raw)
         if value is None:
-            raise err(path, f"expected a plain number, got {raw!r}")
+            raise err(path, f"expected a plain number, got {raw!r}{yaml11_hint(raw, number=True)}")
         if f.dimension == "count" and not float(value).is_integer():
             raise err(path, f"expected a whole number, got {raw!r}")
         value = int(value) if f.dimension == "count" else float(value)
@@ -419,7 +510,7 @@ def _item(f: Field, raw, line, err) -> InputItem:
     try:
         q: ParsedQuantity = parse_quantity(raw, f.dimension)
     except UnitProblem as exc:
-        raise err(path, str(exc)) from None
+        raise err(path, f"{exc}{yaml11_hint(raw)}") from None
     si = q.si
     check_bounds(f, si, f"{format_number(q.value)} {q.unit}", path, err)
     # an exact 0 that the field's bounds admit (e.g. the default 0 W of drivetrain.auxiliary_power) is meant
