@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 _NUMBER_UNIT = re.compile(
-    r"^\s*(?P<num>[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(?P<unit>.*?)\s*$"
+    r"^\s*(?P<num>[-+]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][-+]?[0-9]+)?)\s*(?P<unit>.*?)\s*$"
 )
 
 #: Dimensions evbook knows, as pint dimensionality strings, with their SI unit.

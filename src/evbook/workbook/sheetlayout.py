@@ -13,7 +13,11 @@ format renders it) and, at the end, :meth:`FitSheet.fit` sets
 * a column capped at ``max_width``; text longer than that is wrapped (the
   caller's wrap variant of its format) and its row made tall enough for the
   lines;
-* the height of every row holding wrapped text to its number of lines.
+* the height of every row holding wrapped text to its number of lines, at
+  most Excel's 409 pt (:data:`evbook.io.limits.MAX_ROW_HEIGHT`); text that
+  may need more (a user's notes, a motor description) is written with
+  :meth:`FitSheet.write_text_block`: one cell, merged down over as many rows
+  as its lines need, so that all of it shows and it reads back as one text.
 
 :func:`print_setup` gives a sheet its page: A4 landscape (or portrait), a
 fixed scale that fits the used columns to the page width, repeated header
@@ -33,6 +37,8 @@ import math
 from xlsxwriter.utility import xl_cell_to_rowcol, xl_pixel_width
 from xlsxwriter.worksheet import Worksheet, convert_cell_args
 
+from ..io.limits import MAX_ROW_HEIGHT
+
 #: Pixels of one column-width unit (Excel: the width of '0' in Calibri 11).
 PX_PER_UNIT = 7.0
 #: Millimetres of one stored column-width unit as LibreOffice lays out a page (measured over UNO: a
@@ -41,6 +47,9 @@ MM_PER_UNIT_PRINT = 2.47
 #: Default row height [pt] and its pixels.
 ROW_PT = 15.0
 PX_PER_PT = 4.0 / 3.0
+#: Height [pt] a row of a text block is planned for: below Excel's 409 pt, leaving room for a wider
+#: font's extra lines.
+BLOCK_ROW_PT = 360.0
 
 #: A4 [mm], margins [in] used by :func:`print_setup`.
 A4_MM = (297.0, 210.0)
@@ -107,6 +116,7 @@ class FitSheet(Worksheet):
         self.axis_cells: set = set()      # cells of sweep axes (their decimals follow the step)
         self.merged_spans: list = []      # (row, first col, last col) merged by fit() to wrap long text
         self.edge = None                  # last column of the grid (set by fit)
+        self.text_blocks: dict = {}       # (row, col) -> (last row, last col, width) of write_text_block
 
     # -- recording writes --------------------------------------------------
     @convert_cell_args
@@ -164,8 +174,29 @@ class FitSheet(Worksheet):
                 self.user_widths[c] = width
         return super().set_column(first_col, last_col, width, cell_format, options)
 
+    def write_text_block(self, row, col, text, cell_format, width: float, last_col: int | None = None) -> int:
+        """Write ``text`` (a user's, of any length up to a cell's) into one cell that shows all of it.
+
+        The cell spans columns ``col`` to ``last_col`` (:meth:`fit` widens the last one if they are
+        narrower than ``width`` units together) and is merged down over as many rows as its wrapped
+        lines need at that width, each below Excel's 409 pt. The text stays in the one cell
+        (``row``, ``col``), where a defined name finds it. Returns the number of rows used.
+        """
+        last_col = col if last_col is None else last_col
+        size = getattr(cell_format, "font_size", 11) or 11
+        need = wrapped_lines(text, width, cell_format) * ROW_PT * size / 11.0 + 2
+        rows = max(1, math.ceil(need / BLOCK_ROW_PT))
+        if rows > 1 or last_col > col:
+            Worksheet.merge_range(self, row, col, row + rows - 1, last_col, "", cell_format)
+        self.write_string(row, col, text, cell_format)
+        self.text_blocks[(row, col)] = (row + rows - 1, last_col, float(width))
+        return rows
+
     def set_row(self, row, height=None, cell_format=None, options=None):
         if height is not None:
+            if height > MAX_ROW_HEIGHT:
+                raise ValueError(f"{self.name} row {row + 1}: {height:g} pt is above Excel's {MAX_ROW_HEIGHT:g} pt "
+                                 "(write tall text with write_text_block)")
             self.row_heights[row] = height
         return super().set_row(row, height, cell_format, options)
 
@@ -175,7 +206,7 @@ class FitSheet(Worksheet):
         fixed = dict(fixed or {})
         widths: dict = {}
         for (row, col), (text, fmt, is_num) in self.shown.items():
-            if col in fixed or not text:
+            if col in fixed or not text or (row, col) in self.text_blocks:
                 continue
             wrap = bool(getattr(fmt, "text_wrap", False))
             if is_num:
@@ -193,7 +224,8 @@ class FitSheet(Worksheet):
         # sizes its own column, up to the cap
         edge0 = max(widths, default=-1)
         for (row, col), (text, fmt, is_num) in self.shown.items():
-            if is_num or not text or col in fixed or col < edge0 or getattr(fmt, "text_wrap", False):
+            if is_num or not text or col in fixed or col < edge0 or getattr(fmt, "text_wrap", False) \
+                    or (row, col) in self.text_blocks:
                 continue
             if col == edge0 or col > edge0:
                 need = text_units(text, fmt) + 1.0
@@ -237,6 +269,10 @@ class FitSheet(Worksheet):
         """Set column widths and the heights of rows with wrapped text; return the widths."""
         self.apply_number_policy()
         widths = self.column_widths(min_width, max_width, fixed, wrap_width)
+        for (row, col), (_, last_col, need) in self.text_blocks.items():     # a text block's planned width
+            have = sum(widths.get(c, self.user_widths.get(c, 8.43)) for c in range(col, last_col + 1))
+            if have < need:
+                widths[last_col] = widths.get(last_col, self.user_widths.get(last_col, 8.43)) + need - have
         for col, w in widths.items():
             Worksheet.set_column(self, col, col, round(w, 1))
         self.fitted_widths = {**self.user_widths, **widths}
@@ -246,6 +282,14 @@ class FitSheet(Worksheet):
         heights: dict = {}
         for (row, col), (text, fmt, is_num) in sorted(self.shown.items()):
             if is_num or not text:
+                continue
+            if (row, col) in self.text_blocks:       # its lines shared out over its rows
+                last_row, last_col, _ = self.text_blocks[(row, col)]
+                width = sum(widths.get(c, self.user_widths.get(c, 8.43)) for c in range(col, last_col + 1))
+                size = getattr(fmt, "font_size", 11) or 11
+                share = (wrapped_lines(text, width, fmt) * ROW_PT * size / 11.0 + 2) / (last_row - row + 1)
+                for r in range(row, last_row + 1):
+                    heights[r] = max(heights.get(r, 0), share)
                 continue
             wrap = bool(getattr(fmt, "text_wrap", False))
             neighbour = (row, col + 1) in self.shown and self.shown[(row, col + 1)][0]
@@ -275,7 +319,7 @@ class FitSheet(Worksheet):
             heights[row] = max(heights.get(row, 0), lines * ROW_PT * size / 11.0 + 2)
         for row, h in heights.items():
             if h > self.row_heights.get(row, ROW_PT):
-                self.set_row(row, h)
+                self.set_row(row, min(h, MAX_ROW_HEIGHT))      # Excel's limit; tall text is a text block
         return widths
 
     # -- geometry ----------------------------------------------------------

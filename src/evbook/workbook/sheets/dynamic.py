@@ -27,10 +27,10 @@ def write_motor_inputs(w, row: int) -> int:
                     "beyond the last speed)", b.f_subtitle)
     row += 1
     if motor.description:
-        ws.write_string(row, 0, motor.description, b.f_wrap)
+        # across the table's columns, and down over as many rows as it needs (Excel: 409 pt a row)
+        rows = ws.write_text_block(row, 0, motor.description, b.f_wrap, width=100, last_col=MOTOR_TABLE.efficiency)
         b.define("motor_description", SHEET_INPUTS, row, 0, unit="text")
-        ws.set_row(row, 45)
-        row += 1
+        row += rows
     heads = ["Row", "", f"Speed [{motor.speed_unit}]", f"Max torque [{motor.torque_unit}]", "Speed SI [rad/s]",
              "Max torque SI [N*m]", "Efficiency [-]", ""]
     for col, h in enumerate(heads):

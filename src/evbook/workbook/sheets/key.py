@@ -10,22 +10,23 @@ from ..layout import KEY
 from ..layout import (SHEET_CALC, SHEET_CHECKS, SHEET_INPUTS, SHEET_KEY, SHEET_NAMES, SHEET_REQ, SHEET_SUMMARY, SHEET_SWEEPS)
 from ..stale_marks import REBUILD_FILL, STALE_FILL, STALE_FONT
 
-# ---------------------------------------------------------------------------
+#: Width [column units] of the Key's text column B (the sheet's fit cap, see writer.page_setup).
+KEY_TEXT_WIDTH = 100
+
 
 def write_key(w):
     b, ws = w.b, w.ws_key
     ws.set_column("A:A", 26)
-    ws.set_column("B:B", 100)
+    ws.set_column("B:B", KEY_TEXT_WIDTH)
     ws.write_string(KEY.name_row, KEY.name_col - 1, "Vehicle", b.f_subtitle)
     ws.write_string(KEY.name_row, KEY.name_col, w.inputs.name, b.f_input_text)
     b.define("evbook_name", SHEET_KEY, KEY.name_row, KEY.name_col, unit="text")
     row = 4
     if w.inputs.notes:
         ws.write_string(row, 0, "Notes", b.f_subtitle)
-        ws.write_string(row, 1, w.inputs.notes, b.f_wrap)
+        rows = ws.write_text_block(row, 1, w.inputs.notes, b.f_wrap, width=KEY_TEXT_WIDTH)
         b.define("evbook_notes", SHEET_KEY, row, 1, unit="text")
-        ws.set_row(row, row_height(w.inputs.notes))
-        row += 1
+        row += rows
     ws.write_string(row, 0, "Built from", b.f_subtitle)
     ws.write_string(row, 1, f"{w.inputs.source or '-'} by evbook {__version__}", b.f_text)
     row += 1
