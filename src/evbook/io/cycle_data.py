@@ -27,6 +27,8 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import EvbookError
+from .inputs import plain_number
+from .limits import MAX_DESCRIPTION_CHARS, text_problem
 from .units import UnitProblem, factor_to_si
 
 #: Bundled cycles: name -> (file, label).
@@ -269,6 +271,11 @@ def _inline(entry, ipath, err):
     name = entry.get("name")
     if not isinstance(name, str) or not _NAME.match(name):
         raise err(ipath + ("name",), "an inline cycle needs a name of lower-case letters, digits and _")
+    for key in ("time_s", "speed_mps"):
+        values = entry.get(key)
+        bad = next((x for x in values if plain_number(x) is None), None) if isinstance(values, list) else None
+        if bad is not None:             # numpy would read '1_000' or True as a number
+            raise err(ipath + (key,), f"must be a list of plain numbers, got {bad!r}")
     try:
         t = np.asarray(entry.get("time_s"), dtype=float)
         v = np.asarray(entry.get("speed_mps"), dtype=float)
@@ -284,4 +291,9 @@ def _inline(entry, ipath, err):
         raise err(ipath, "times must be strictly increasing")
     if np.any(v < 0):
         raise err(ipath, "speeds must not be negative")
-    return Cycle(name=name, time=t, speed=v, source=str(entry.get("source") or "inline"), label=name)
+    source = entry.get("source")
+    if source is not None and not isinstance(source, str):
+        raise err(ipath + ("source",), "must be text")
+    if source and (problem := text_problem(source, MAX_DESCRIPTION_CHARS)):
+        raise err(ipath + ("source",), problem)
+    return Cycle(name=name, time=t, speed=v, source=source or "inline", label=name)

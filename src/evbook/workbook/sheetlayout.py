@@ -34,10 +34,10 @@ from __future__ import annotations
 
 import math
 
-from xlsxwriter.utility import xl_cell_to_rowcol, xl_pixel_width
+from xlsxwriter.utility import xl_cell_to_rowcol, xl_pixel_width, xl_rowcol_to_cell
 from xlsxwriter.worksheet import Worksheet, convert_cell_args
 
-from ..io.limits import MAX_ROW_HEIGHT
+from ..io.limits import MAX_CELL_TEXT, MAX_ROW_HEIGHT, LimitExceeded
 
 #: Pixels of one column-width unit (Excel: the width of '0' in Calibri 11).
 PX_PER_UNIT = 7.0
@@ -121,6 +121,9 @@ class FitSheet(Worksheet):
     # -- recording writes --------------------------------------------------
     @convert_cell_args
     def write_string(self, row, col, string, cell_format=None):
+        if len(str(string)) > MAX_CELL_TEXT:      # xlsxwriter would cut it silently
+            raise LimitExceeded(f"{self.name}!{xl_rowcol_to_cell(row, col)}: a text of {len(str(string)):,} "
+                                f"characters, above Excel's {MAX_CELL_TEXT:,} a cell (nothing is cut off)")
         self.shown[(row, col)] = (str(string), cell_format, False)
         self._rewrite[(row, col)] = lambda f: Worksheet.write_string(self, row, col, string, f)
         return super().write_string(row, col, string, cell_format)
@@ -307,6 +310,9 @@ class FitSheet(Worksheet):
             elif not wrap and text_units(text, fmt) + 1.0 <= widths.get(col, 8.43):
                 continue
             width = sum(widths.get(c, 8.43) for c in span)
+            size = getattr(fmt, "font_size", 11) or 11
+            if not wrap and wrapped_lines(text, width, fmt) * ROW_PT * size / 11.0 + 2 > MAX_ROW_HEIGHT:
+                continue        # wrapped it would outgrow a row (a long copy of inputs): one line, in full
             if not wrap and self.wrap_variant is not None and (row, col) in self._rewrite:
                 fmt = self.wrap_variant(fmt)
                 if len(span) > 1:
