@@ -23,7 +23,9 @@ Workbooks (.xlsx, untrusted zip files)
     :func:`check_xlsx` reads the zip directory before any parser sees the
     file: file size, parts, compressed and uncompressed size per part and in
     total, compression ratio, then counts the cells of each worksheet while
-    streaming it (bounded memory) against :data:`MAX_XLSX_CELLS`.
+    streaming it (bounded memory) against :data:`MAX_XLSX_CELLS`; the cells
+    the defined names cover, counted from their references before any is
+    read, against :data:`MAX_NAME_CELLS` (``evbook.workbook.readback``).
 Workbook layout
     :data:`MAX_FORMULA_LITERAL` (a string literal inside a formula),
     :data:`MAX_ROW_HEIGHT` (points), :data:`MAX_MOTOR_ROWS`,
@@ -74,6 +76,7 @@ MAX_PART_BYTES = 256 << 20          #: one part, uncompressed
 MAX_TOTAL_BYTES = 512 << 20         #: all parts, uncompressed
 MAX_RATIO = 200                     #: uncompressed / compressed, for parts above 1 MiB
 MAX_XLSX_CELLS = 600_000            #: cells of all worksheets together
+MAX_NAME_CELLS = 600_000            #: cells the defined names cover together (up to each sheet's last used cell)
 MAX_EXISTING_BYTES = MAX_XLSX_BYTES  #: an existing output file read for the comparison
 
 #: Physically meaningful SI ranges of each dimension [lower, upper], inclusive.

@@ -40,7 +40,7 @@ from ..model.pipeline import compute_models
 from ..workbook.build_record import read_record
 from ..workbook.formula_meaning import difference, formula_tokens
 from ..workbook.layout import CHECKS, SHEET_CHECKS, letter
-from ..workbook.readback import name_ref, open_workbook, read_raw
+from ..workbook.readback import name_area, name_ref, open_workbook, read_raw
 from ..workbook.writer import render
 from . import engines, xleval
 
@@ -295,11 +295,20 @@ def _fallback_engine() -> str:
     return "libreoffice" if engines.libreoffice_available() else "formulas"
 
 
-def _xleval_values(file: _Cells) -> dict:
-    """xleval's values of every formula cell of ``file``; raises xleval.Unsupported."""
+def _xleval_values(file: _Cells, wb=None) -> dict:
+    """xleval's values of every formula cell of ``file``; raises xleval.Unsupported.
+
+    With ``wb``, each name is passed as the area it covers up to its sheet's last used cell (a whole
+    column ``E:E`` or ``E1:E1048576`` as its used part, as Excel evaluates it)."""
     constants = {cell: v for cell, v in file.values.items() if cell not in file.formulas}
     names = {}
     for name, text in file.names.items():
+        area = name_area(wb, name) if wb is not None else None
+        if area is not None:
+            names[name] = (area.sheet, f"{letter(area.first_col - 1)}{area.first_row}"
+                                       f":{letter(area.last_col - 1)}{area.last_row}" if area.cells > 1
+                           else f"{letter(area.first_col - 1)}{area.first_row}")
+            continue
         m = re.match(r"^=?('(?:[^']|'')+'|[^'!]+)!(\$?[A-Z]+\$?\d+(?::\$?[A-Z]+\$?\d+)?)$", text or "")
         if m:
             sheet = m.group(1)
@@ -358,7 +367,7 @@ def check_workbook(path, engine: str = "auto", rtol: float = 1e-9) -> CheckRepor
         raw, raw_cells = read_raw(wb, path.name)
     except InputError as exc:
         raw, raw_cells = None, {}
-        add(Finding("invalid input", exc.line or exc.where, f"{exc.where}: {exc.message}"))
+        add(Finding("invalid input", exc.line or exc.where, f"{exc.where}: {exc.message}" if exc.line else exc.message))
     built_inputs = None
     if record is not None:
         try:
@@ -374,7 +383,7 @@ def check_workbook(path, engine: str = "auto", rtol: float = 1e-9) -> CheckRepor
         try:
             now_inputs = from_data(raw, raw_cells, source=path.name)
         except InputError as exc:
-            add(Finding("invalid input", exc.line or exc.where, f"{exc.where}: {exc.message}"))
+            add(Finding("invalid input", exc.line or exc.where, f"{exc.where}: {exc.message}" if exc.line else exc.message))
     if record is not None and raw is not None:
         report.typed = differences(record.data, raw, cells_by_key(raw_cells))
     if built_inputs is None:
@@ -410,17 +419,20 @@ def check_workbook(path, engine: str = "auto", rtol: float = 1e-9) -> CheckRepor
     # (c) structure: names and formulas against what the build wrote
     overwritten = set()
     if ref is not None:
+        from openpyxl.utils.cell import column_index_from_string
+
         for name in sorted(ref.names):
             expected = ref.names[name]
             got = name_ref(wb, name)
             if got is None:
                 add(Finding("defined name", name, "missing or broken"))
                 continue
+            area = name_area(wb, name)
             m = re.match(r"^=?'?(.+?)'?!\$([A-Z]+)\$(\d+)(?::\$([A-Z]+)\$(\d+))?$", expected)
-            if m and (got[0], got[1], got[2], got[3]) != (m.group(1), m.group(2), int(m.group(3)),
-                                                        int(m.group(5) or m.group(3))):
-                add(Finding("defined name", name, f"points to {got[0]}!{got[1]}{got[2]}, the build put it at "
-                                                  f"{expected.lstrip('=')}"))
+            if m and (area.sheet, area.first_col, area.first_row, area.last_col, area.last_row, area.cut) != (
+                    m.group(1), column_index_from_string(m.group(2)), int(m.group(3)),
+                    column_index_from_string(m.group(4) or m.group(2)), int(m.group(5) or m.group(3)), False):
+                add(Finding("defined name", name, f"refers to {area}, the build put it at {expected.lstrip('=')}"))
         for cell, text in ref.formulas.items():
             if cell in file_formulas:
                 why = difference(text, file_formulas[cell], cell[0])
@@ -436,7 +448,7 @@ def check_workbook(path, engine: str = "auto", rtol: float = 1e-9) -> CheckRepor
     # the engine
     if recalculated is None:
         try:
-            values = _xleval_values(file)
+            values = _xleval_values(file, wb)
         except xleval.Unsupported as exc:
             fallback = _fallback_engine()
             report.notes.append(f"xleval cannot evaluate this workbook ({exc}); recalculated with {fallback}")

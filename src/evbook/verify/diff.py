@@ -76,13 +76,13 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import EvbookError, UnreadableWorkbook
-from ..io.limits import MAX_XLSX_BYTES, check_xlsx
+from ..io.limits import MAX_NAME_CELLS, MAX_XLSX_BYTES, LimitExceeded, check_xlsx
 from ..io.safefile import open_regular, regular_file_problem
 from ..io.typed_inputs import cells_by_key, differences, show
 from ..workbook.build import build_workbook
 from ..workbook.build_record import read_record
 from ..workbook.layout import NAMES, SHEET_NAMES
-from ..workbook.readback import Snapshot, read_raw
+from ..workbook.readback import Snapshot, read_raw, ref_area
 from . import xleval
 from .engines import EngineError
 
@@ -302,6 +302,39 @@ def _name_areas(dn) -> list[tuple[str, str]] | None:
     return [(sheet, ref.replace("$", "")) for sheet, ref in dests] or None
 
 
+def _cut_names(path, names: list, values: dict, order: list) -> list:
+    """The names with each area cut at the last used row and column of its sheet (cells beyond are empty,
+    and Excel treats a whole column as its used part); refuses names covering more than
+    :data:`MAX_NAME_CELLS` cells together, counted before any is listed."""
+    from openpyxl.utils.cell import get_column_letter
+
+    used: dict = {}
+    for sheet, r, c, *_ in (*values, *order):
+        last = used.get(sheet, (0, 0))
+        used[sheet] = (max(last[0], r), max(last[1], c))
+    total, out = 0, []
+    for key, areas, text in names:
+        if areas is None:
+            out.append((key, areas, text))
+            continue
+        cut = []
+        for sheet, ref in areas:
+            area = ref_area(sheet, ref, used.get(sheet, (0, 0)))
+            if area is None:
+                cut = None
+                break
+            total += area.cells
+            if total > MAX_NAME_CELLS:
+                raise LimitExceeded(f"{path}: defined name {key} covers {sheet}!{ref} ({area.cells:,} cells up to the "
+                                    f"last used cell of {sheet}); the defined names cover more than "
+                                    f"{MAX_NAME_CELLS:,} cells, the limit of a workbook")
+            first = f"{get_column_letter(area.first_col)}{area.first_row}"
+            last = f"{get_column_letter(area.last_col)}{area.last_row}"
+            cut.append((sheet, first if first == last and ":" not in ref else f"{first}:{last}"))
+        out.append((key, cut, text))
+    return out
+
+
 def _cells_of(ref: str) -> list[tuple[int, int]]:
     from openpyxl.utils.cell import range_boundaries
 
@@ -319,6 +352,8 @@ def _read(path, data: bytes, python_hint=None) -> Computed:
     # the Python-computed constants.
     wb = openpyxl.load_workbook(io.BytesIO(data), read_only=True, data_only=False)
     try:
+        for ws in wb.worksheets:     # every row, not the size the file records (it may be wrong)
+            ws.reset_dimensions()
         scopes = [("", wb.defined_names)]
         scopes += [(ws.title + "!", ws.defined_names) for ws in wb.worksheets]
         names = []                                     # (key, areas or definition text)
@@ -361,6 +396,8 @@ def _read(path, data: bytes, python_hint=None) -> Computed:
     values: dict[tuple[str, int, int], Value] = {}
     wb = openpyxl.load_workbook(io.BytesIO(data), read_only=True, data_only=True)
     try:
+        for ws in wb.worksheets:     # every row, not the size the file records (it may be wrong)
+            ws.reset_dimensions()
         for ws in wb.worksheets:
             for row in ws.iter_rows():
                 for c in row:
@@ -368,6 +405,7 @@ def _read(path, data: bytes, python_hint=None) -> Computed:
                         values[(ws.title, c.row, c.column)] = _value_of(c.value, c.data_type, wb.epoch)
     finally:
         wb.close()
+    names = _cut_names(path, names, values, order)
     out.recalculated = _fill_uncached(values, formula_text, names)
     for key, areas, text in names:
         if areas is None or any(sheet not in sheets for sheet, _ in areas):
@@ -470,7 +508,7 @@ def read_computed(path, python_hint=None) -> Computed:
     data = _load_bytes(path)
     try:
         return _read(path, data, python_hint)
-    except UnreadableWorkbook:
+    except (UnreadableWorkbook, LimitExceeded):
         raise
     except Exception as exc:     # any parse failure of an untrusted file
         raise UnreadableWorkbook(

@@ -831,6 +831,15 @@ class Evaluator:
         self.names = {n.lower(): (s, r.replace("$", "").upper()) for n, (s, r) in names.items()}
         self.values: dict = {}
         self._ranges: dict = {}
+        #: {sheet: (last row, last column)} holding a formula or a constant: cells beyond are empty, and a
+        #: range reaching past them (a whole column, E1:E1048576) is evaluated as its used part, as Excel does
+        self.used: dict = {}
+        for s, a in (*self.formulas, *self.constants):
+            m = _CELL.match(a)
+            if m:
+                r, c = int(m.group(2)), column_index_from_string(m.group(1).upper())
+                last = self.used.get(s, (0, 0))
+                self.used[s] = (max(last[0], r), max(last[1], c))
         self.refs: list = []          # the references of the formulas being evaluated (innermost last)
 
     def cell(self, sheet: str, addr: str):
@@ -874,6 +883,8 @@ class Evaluator:
             r1, r2 = r2, r1
         if c2 < c1:
             c1, c2 = c2, c1
+        last_row, last_col = self.used.get(sheet.upper(), (0, 0))
+        r2, c2 = min(r2, max(last_row, r1)), min(c2, max(last_col, c1))
         if (r2 - r1 + 1) * (c2 - c1 + 1) > 1_000_000:
             raise Unsupported(f"range {ref} too large")
         cols = [get_column_letter(c) for c in range(c1, c2 + 1)]

@@ -13,11 +13,12 @@ import json
 import os
 import re
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 
 from ..errors import InputError, UnreadableWorkbook
-from ..io.limits import MAX_XLSX_BYTES, LimitExceeded, check_xlsx
+from ..io.limits import MAX_NAME_CELLS, MAX_XLSX_BYTES, LimitExceeded, check_xlsx
 from ..io.safefile import open_regular, regular_file_problem
 from ..io import inputs as inputs_mod
 from ..io.cycle_data import BUNDLED
@@ -72,6 +73,7 @@ def open_workbook(path, data_only=False, data: bytes | None = None, snapshot: bo
             from None
     if "checks_master" not in wb.defined_names or SHEET_INPUTS not in wb.sheetnames:
         raise UnreadableWorkbook(f"{path}: not an evbook workbook (no Inputs sheet or checks_master name)")
+    check_name_cells(wb, path)
     return wb
 
 
@@ -196,8 +198,64 @@ class Snapshot:
         return [self._sheets[n] for n in self.sheetnames]
 
 
-def name_ref(wb, name):
-    """``(sheet, first_col, first_row, last_row)`` of a defined name, or None if missing/broken."""
+#: Rows and columns of a worksheet (Excel 2007 and later).
+SHEET_ROWS, SHEET_COLUMNS = 1_048_576, 16_384
+
+
+class Area(NamedTuple):
+    """The cells a reference covers, up to the last used row and column of its sheet (1-based)."""
+
+    sheet: str
+    first_col: int
+    first_row: int
+    last_col: int
+    last_row: int
+    text: str              # the reference as defined, e.g. ``$E$1:$E$1048576``
+    whole_column: bool     # it runs from row 1 to the sheet's last row (``E:E``, ``E1:E1048576``)
+    cut: bool              # it reached past the used range and was cut there
+
+    @property
+    def cells(self) -> int:
+        return (self.last_col - self.first_col + 1) * (self.last_row - self.first_row + 1)
+
+    def __str__(self):
+        return f"{self.sheet}!{self.text}"
+
+
+def used_extent(wb, sheet: str) -> tuple[int, int]:
+    """(last row, last column) holding a cell of ``sheet`` (a Snapshot's or openpyxl's sheet)."""
+    ws = wb[sheet]
+    return max(ws.max_row or 0, 0), max(ws.max_column or 0, 0)
+
+
+def ref_area(sheet: str, ref: str, used: tuple[int, int]) -> Area | None:
+    """The :class:`Area` of an A1 reference (``C8``, ``C8:C20``, ``C:C``, ``5:5``) in a sheet whose cells
+    end at ``used`` (last row, last column); None if it is no reference (``#REF!``, empty).
+
+    Cells beyond the last used row or column are empty, and Excel treats a whole-column reference as
+    its used part: the area is cut there (at least one cell remains), so what a name covers is counted
+    before anything is read.
+    """
+    from openpyxl.utils.cell import range_boundaries
+
+    text = (ref or "").strip()
+    try:
+        c1, r1, c2, r2 = range_boundaries(text.replace("$", ""))
+    except (ValueError, TypeError, KeyError):
+        return None
+    c1, r1 = c1 or 1, r1 or 1
+    c2, r2 = c2 or SHEET_COLUMNS, r2 or SHEET_ROWS
+    if not (1 <= c1 <= c2 <= SHEET_COLUMNS and 1 <= r1 <= r2 <= SHEET_ROWS):
+        return None
+    whole = r1 == 1 and r2 == SHEET_ROWS
+    last_row, last_col = max(used[0], r1), max(used[1], c1)
+    cut = r2 > last_row or c2 > last_col
+    return Area(sheet, c1, r1, min(c2, last_col), min(r2, last_row), text, whole, cut)
+
+
+def name_area(wb, name) -> Area | None:
+    """The :class:`Area` of a workbook-level defined name: one reference to one sheet; None if the name is
+    missing, a formula or a constant, ``#REF!``, a union of references, or on a sheet that is not there."""
     if name not in wb.defined_names:
         return None
     try:
@@ -207,11 +265,51 @@ def name_ref(wb, name):
     if len(dests) != 1:
         return None
     sheet, ref = dests[0]
-    m = _CELL.match(ref or "")
-    if sheet not in wb.sheetnames or not m:
+    if sheet not in wb.sheetnames:
         return None
-    col, row, _, row2 = m.groups()
-    return sheet, col, int(row), int(row2 or row)
+    return ref_area(sheet, ref, used_extent(wb, sheet))
+
+
+def name_ref(wb, name):
+    """``(sheet, first_col, first_row, last_row)`` of a defined name (its first column; a whole column
+    cut at the sheet's last used row), or None if missing/broken (also a whole row: no column)."""
+    area = name_area(wb, name)
+    if area is None or not any(ch.isalpha() for ch in area.text):
+        return None
+    return area.sheet, letter(area.first_col - 1), area.first_row, area.last_row
+
+
+def check_name_cells(wb, path):
+    """Refuse a workbook whose defined names together cover more than :data:`MAX_NAME_CELLS` cells.
+
+    Counted from each reference and the used range of its sheet, before any cell is read: a name that
+    Excel's Name Manager points at whole columns of a sheet used down to its last row would otherwise
+    make every reader materialise a million cells per name.
+    """
+    total = 0
+    names = list(wb.defined_names.items())
+    for ws in getattr(wb, "worksheets", ()):
+        names += list(getattr(ws, "defined_names", {}).items())
+    used: dict = {}
+    for name, dn in names:
+        try:
+            dests = list(dn.destinations)
+        except Exception:
+            continue
+        for sheet, ref in dests:
+            if sheet not in wb.sheetnames:
+                continue
+            if sheet not in used:
+                used[sheet] = used_extent(wb, sheet)
+            area = ref_area(sheet, ref, used[sheet])
+            if area is None:
+                continue
+            total += area.cells
+            if total > MAX_NAME_CELLS:
+                raise LimitExceeded(f"{path}: defined name {name} covers {area} ({area.cells:,} cells up to the last "
+                                    f"used cell of {sheet}); the defined names cover more than {MAX_NAME_CELLS:,} "
+                                    "cells, the limit of a workbook (point the name at the cells it is for)")
+    return total
 
 
 
@@ -225,15 +323,18 @@ def read_raw(wb, source: str):
 
     value_col, unit_col = letter(INPUTS.value), letter(INPUTS.unit)
 
+    def one(name, key=None):
+        return _one_cell(wb, name, key or name, source)
+
     def text_of(name):
-        ref = name_ref(wb, name)
+        ref = one(name)
         if ref is None:
             return None
         sheet, col, row, _ = ref
         return wb[sheet][f"{col}{row}"].value
 
     data["name"] = text_of("evbook_name")
-    ref = name_ref(wb, "evbook_name")
+    ref = one("evbook_name")
     if ref is not None:
         cells[("name",)] = f"{ref[0]}!{ref[1]}{ref[2]}"
     notes = text_of("evbook_notes")
@@ -241,7 +342,7 @@ def read_raw(wb, source: str):
         data["notes"] = notes
     fields = list(inputs_mod.FIELDS) + list(inputs_mod.STUDY_FIELDS)
     for f in fields:
-        ref = name_ref(wb, f.name)
+        ref = one(f.name, f.key)
         if ref is None:
             if f.required and f.path[0] != "studies":
                 raise InputError(f.key, f"defined name {f.name} is missing or broken", source=source)
@@ -262,7 +363,7 @@ def read_raw(wb, source: str):
             node[f.path[-1]] = f"{format_number(value)} {unit or ''}".strip() if not isinstance(value, bool) else value
     ranges = []
     k = 1
-    while (ref := name_ref(wb, f"studies_fig2_range_{k}")) is not None:
+    while (ref := one(f"studies_fig2_range_{k}", f"studies.fig2.ranges[{k - 1}]")) is not None:
         sheet, _, row, _ = ref
         value, unit = wb[sheet][f"{value_col}{row}"].value, wb[sheet][f"{unit_col}{row}"].value
         cells[("studies", "fig2", "ranges", f"[{k - 1}]")] = f"{sheet}!{value_col}{row}"
@@ -274,7 +375,7 @@ def read_raw(wb, source: str):
     if ranges:
         data.setdefault("studies", {}).setdefault("fig2", {})["ranges"] = ranges
     def value_of(name):
-        ref = name_ref(wb, name)
+        ref = one(name)
         if ref is None:
             return None
         sheet, col, row, _ = ref
@@ -283,7 +384,7 @@ def read_raw(wb, source: str):
     extra = read_definitions(wb, value_of)
     if extra:
         data.setdefault("studies", {}).update(extra)
-    motor = _read_motor(wb, cells)
+    motor = _read_motor(wb, cells, source)
     if motor is not None:
         data["motor"] = motor
     spec = text_of("powertrain_spec")
@@ -299,7 +400,7 @@ def read_raw(wb, source: str):
                 data.setdefault("requirements", {})["acceleration"] = block
             else:
                 data[key] = block
-    cycles, range_cycle = _read_cycles(wb, text_of)
+    cycles, range_cycle = _read_cycles(wb, text_of, source)
     if cycles:
         data["cycles"] = cycles
         cells[("cycles",)] = f"{SHEET_CYCLES}!{cell(CYCLES.list_row, CYCLES.list_col)}"
@@ -309,7 +410,7 @@ def read_raw(wb, source: str):
     return data, cells
 
 
-def _read_cycles(wb, text_of):
+def _read_cycles(wb, text_of, source=None):
     """The cycles: list (bundled names; other traces inline, from the data columns) and the range cycle."""
     listed = text_of("cycles_list")
     if not listed:
@@ -322,36 +423,84 @@ def _read_cycles(wb, text_of):
             continue
         columns = []
         for suffix in ("t", "v"):            # samples 0..n-2 (name *0) and 1..n-1 (name *1)
-            ref0, ref1 = name_ref(wb, f"cycle_{cid}_{suffix}0"), name_ref(wb, f"cycle_{cid}_{suffix}1")
-            if ref0 is None or ref1 is None:
-                raise InputError("cycles", f"defined names cycle_{cid}_{suffix}0/1 are missing or broken")
-            sheet, col, first, _ = ref0
-            columns.append([wb[sheet][f"{col}{r}"].value for r in range(first, ref1[3] + 1)])
+            pair = (f"cycle_{cid}_{suffix}0", f"cycle_{cid}_{suffix}1")
+            areas = _table_names(wb, pair, "cycles", SHEET_CYCLES, source)
+            if areas is None:
+                raise InputError("cycles", f"defined names {pair[0]}/{pair[1][-1]} are missing or broken",
+                                 source=source)
+            sheet, col, first, last = areas[0].sheet, letter(areas[0].first_col - 1), areas[0].first_row, \
+                areas[1].last_row
+            if areas[1].cut:
+                last = _last_filled(wb[sheet], (col,), first, last)
+            columns.append([wb[sheet][f"{col}{r}"].value for r in range(first, last + 1)])
         out.append({"name": cid, "time_s": columns[0], "speed_mps": columns[1], "source": spec or "inline"})
     return out, (text_of("cycles_range_cycle") or None)
 
 
-def _read_motor(wb, cells):
-    refs = [name_ref(wb, n) for n in ("motor_speed", "motor_torque", "motor_efficiency")]
-    if all(r is None for r in refs):
+def _table_names(wb, names, key, sheet, source):
+    """The areas of the defined names of a table (the motor table, a cycle's trace); None if all are missing.
+
+    A name redefined to a whole column or row, or to another sheet, is refused (the table is the rows
+    below its header on ``sheet``); a range that runs past the used range (``E68:E1048576``) ends at
+    the table's last row.
+    """
+    areas = [name_area(wb, n) for n in names]
+    if all(a is None for a in areas):
         return None
-    if any(r is None for r in refs):
-        raise InputError("motor.curve", "the defined names motor_speed, motor_torque, motor_efficiency are "
-                                        "missing or broken")
-    sheet, _, first, last = refs[0]
+    if any(a is None for a in areas):
+        raise InputError(key, f"the defined names {', '.join(names)} are missing or broken", source=source)
+    fix = "(correct it in the Name Manager, or rebuild from the YAML file)"
+    for n, a in zip(names, areas):
+        if a.whole_column or not any(ch.isalpha() for ch in a.text):
+            raise InputError(key, f"defined name {n} refers to {a}, a whole {'column' if a.whole_column else 'row'}: "
+                                  f"it must cover the table's rows only {fix}", source=source)
+        if a.sheet != sheet or a.first_col != a.last_col:
+            raise InputError(key, f"defined name {n} refers to {a}: it must be one column of the table on the "
+                                  f"{sheet} sheet {fix}", source=source)
+    return areas
+
+
+def _one_cell(wb, name, key, source):
+    """``(sheet, col, row, row)`` of a defined name of one cell (as :func:`name_ref`), None if missing or
+    broken; refused in one line when an engineer pointed it at a range, a whole column or a row."""
+    area = name_area(wb, name)
+    if area is None or not any(ch.isalpha() for ch in area.text):
+        return None
+    if area.cells != 1 or area.cut:
+        raise InputError(key, f"defined name {name} refers to {area}, not one cell (correct it in the Name "
+                              "Manager, or rebuild from the YAML file)", source=source)
+    return area.sheet, letter(area.first_col - 1), area.first_row, area.first_row
+
+
+def _last_filled(ws, columns, first, last):
+    """The last row from ``first`` before the first row whose ``columns`` are all empty (at most ``last``)."""
+    row = first - 1
+    while row < last and any(ws[f"{c}{row + 1}"].value is not None for c in columns):
+        row += 1
+    return row
+
+
+def _read_motor(wb, cells, source=None):
+    names = ("motor_speed", "motor_torque", "motor_efficiency")
+    areas = _table_names(wb, names, "motor.curve", SHEET_INPUTS, source)
+    if areas is None:
+        return None
+    sheet, first, last = areas[0].sheet, areas[0].first_row, areas[0].last_row
     ws = wb[sheet]
     rows = []
     speed, torque, eff = (letter(c) for c in (MOTOR_TABLE.speed, MOTOR_TABLE.torque, MOTOR_TABLE.efficiency))
+    if areas[0].cut:                    # it ran past the used range: the table ends at its first empty row
+        last = _last_filled(ws, (speed, torque, eff), first, last)
     for i, row in enumerate(range(first, last + 1)):
         rows.append([ws[f"{speed}{row}"].value, ws[f"{torque}{row}"].value, ws[f"{eff}{row}"].value])
         cells[("motor", "curve", f"[{i}]")] = f"{sheet}!{speed}{row}:{eff}{row}"
     cells[("motor", "curve")] = f"{sheet}!{speed}{first}:{eff}{last}"
     motor = {}
-    desc_ref = name_ref(wb, "motor_description")
+    desc_ref = _one_cell(wb, "motor_description", "motor.description", source)
     if desc_ref is not None:
         motor["description"] = wb[desc_ref[0]][f"{desc_ref[1]}{desc_ref[2]}"].value
     for key in ("speed_unit", "torque_unit"):
-        ref = name_ref(wb, f"motor_{key}")
+        ref = _one_cell(wb, f"motor_{key}", f"motor.{key}", source)
         if ref is None:
             raise InputError(f"motor.{key}", f"defined name motor_{key} is missing or broken")
         motor[key] = wb[ref[0]][f"{ref[1]}{ref[2]}"].value
