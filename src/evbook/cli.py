@@ -136,7 +136,7 @@ def export(book: Path, output: Path | None, force: bool):
             return
         if output.suffix.lower() not in (".yaml", ".yml"):
             raise EvbookError(f"output {output}: an input file must end in .yaml or .yml")
-        write_text_file(text, output, force=force)
+        write_text_file(text, output, force=force, inputs=[("workbook", book)])
     except EvbookError as exc:
         _fail(exc)
     click.echo(f"wrote {output}")

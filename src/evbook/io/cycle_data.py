@@ -57,6 +57,9 @@ class Cycle:
         Speeds at the samples [m/s], >= 0; linear in between.
     source : str
         Where the trace came from (bundled file or path), for the workbook.
+    file : str or None
+        The CSV file it was read from (a user's file; None for a bundled or inline trace), which no
+        output may replace.
     """
 
     name: str
@@ -64,6 +67,7 @@ class Cycle:
     speed: np.ndarray
     source: str = ""
     label: str = ""
+    file: str | None = None
 
     @property
     def duration(self) -> float:
@@ -214,7 +218,7 @@ def read_csv(path) -> Cycle:
     if np.any(v < 0):
         k = int(np.argmax(v < 0))
         raise CycleError(f"{where}: row {k + 2}: speed {values['speed'][k]:g} is negative")
-    return Cycle(name=cycle_id(path), time=t, speed=v, source=str(path), label=path.name)
+    return Cycle(name=cycle_id(path), time=t, speed=v, source=str(path), label=path.name, file=str(path))
 
 
 # ---------------------------------------------------------------------------

@@ -171,6 +171,29 @@ def resolve_output(path: Path) -> Path:
     return path
 
 
+def refuse_inputs_as_output(out: Path, inputs) -> None:
+    """Refuse an output that is one of the files the command reads (``inputs``: ``(role, path)`` pairs).
+
+    The same file however it is reached: through a symbolic link, a hard link (the same device and
+    inode, :func:`os.path.samefile`), ``..`` or another spelling of the path. Refused in one line,
+    ``--force`` or not: replacing an input with the output destroys what the output is made from.
+    """
+    out = Path(out)
+    if not os.path.exists(out):         # nothing there (or a dangling link, refused elsewhere)
+        return
+    for role, path in inputs:
+        try:
+            same = path is not None and os.path.samefile(out, path)
+        except OSError:
+            continue
+        if same:
+            how = (" through a symbolic link" if os.path.islink(out) else
+                   " (a hard link to it)" if os.path.basename(os.path.realpath(out)) !=
+                   os.path.basename(os.path.realpath(path)) else "")
+            raise WriteRefused(f"output {out} is the {role} {path}{how}; not replaced, --force or not (give "
+                               "another output file)")
+
+
 # ---------------------------------------------------------------------------
 # the lock
 # ---------------------------------------------------------------------------
@@ -438,8 +461,10 @@ def _undo(tmp: Path, out: Path, backup: Path | None, moved: bool):
         pass
 
 
-def write_text_file(text: str, out: Path, force: bool = False, timeout: float | None = None):
-    """Write a small text file (``evbook export -o``) under the lock; refuse an existing one unless ``force``."""
+def write_text_file(text: str, out: Path, force: bool = False, timeout: float | None = None, inputs=()):
+    """Write a small text file (``evbook export -o``) under the lock; refuse an existing one unless ``force``,
+    and one of ``inputs`` (``(role, path)``: the files it was made from, :func:`refuse_inputs_as_output`)."""
+    refuse_inputs_as_output(Path(out), inputs)
     out = resolve_output(Path(out))
     with OutputLock(out, timeout):
         clean_stale(out)

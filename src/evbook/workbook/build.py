@@ -10,7 +10,7 @@ from ..io.loader import load
 from ..model.pipeline import compute_models
 from ..io.limits import MAX_EXISTING_BYTES
 from ..io.safefile import backup_path  # noqa: F401 - re-exported (the backup naming lives in io.safefile)
-from ..io.safefile import OutputLock, clean_stale, commit, read_existing, resolve_output
+from ..io.safefile import OutputLock, clean_stale, commit, read_existing, refuse_inputs_as_output, resolve_output
 from .cell_values import shown
 from .readback import input_differences, read_inputs
 from .writer import render
@@ -143,6 +143,10 @@ def build_workbook(input_file=None, output=None, *, from_book=None, force=False,
     if out.suffix.lower() != ".xlsx":
         raise EvbookError(f"output {out}: the workbook must end in .xlsx")
     target = resolve_output(out)          # a regular file or nothing; a symlink to one is followed
+    # the output must not be a file this build reads (a workbook rebuilt --from itself is replaced, kept as a
+    # backup: nothing lost)
+    read = [("drive-cycle file", Path(c.file)) for c in inp.cycles if getattr(c, "file", None)]
+    refuse_inputs_as_output(out, ([] if from_book is not None else [("input file", source)]) + read)
     models = compute_models(inp, progress, no_limit=no_limit)
     results, dynamic = models.results, models.dynamic
     data, book = render(inp, results, dynamic, models.derived, models.studies, models.acceleration,
