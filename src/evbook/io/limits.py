@@ -132,7 +132,7 @@ def InputError_line(message: str) -> InputError:       # noqa: N802 - an error f
 _PLAIN_TAGS = {None, "!"}
 
 
-def scan_yaml(text: str, source: str):
+def scan_yaml(text: str, source: str, parser=None):
     """Refuse YAML that is not plain data, or too big, before composing a node.
 
     Walks the event stream (PyYAML's parser is iterative) and stops at the
@@ -142,6 +142,8 @@ def scan_yaml(text: str, source: str):
     """
     import yaml
 
+    parser = parser or getattr(yaml, "CSafeLoader", yaml.SafeLoader)      # libyaml: ~10x faster
+
     def refuse(event, msg):
         line = event.start_mark.line + 1 if event.start_mark is not None else None
         return InputError("", msg, line=line, source=source)
@@ -150,7 +152,7 @@ def scan_yaml(text: str, source: str):
     # per open mapping: True while the next scalar is a key
     key_next: list = []
     try:
-        for ev in yaml.parse(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader)):   # libyaml: ~5x faster
+        for ev in yaml.parse(text, Loader=parser):
             if isinstance(ev, yaml.AliasEvent):
                 raise refuse(ev, f"YAML aliases (*{ev.anchor}) are not allowed in an input file: write the value out")
             if isinstance(ev, (yaml.ScalarEvent, yaml.MappingStartEvent, yaml.SequenceStartEvent)):
@@ -178,6 +180,8 @@ def scan_yaml(text: str, source: str):
                 depth -= 1
                 key_next.pop()
     except yaml.YAMLError:
+        if parser is not yaml.SafeLoader:   # libyaml scans ahead (and stops at its own 1,000 levels): scan the
+            return scan_yaml(text, source, yaml.SafeLoader)     # bad file again as PyYAML does, event by event
         return          # the composer reports syntax errors with its own message and line
 
 

@@ -120,10 +120,8 @@ def _yaml11_reading(value: str) -> str | None:
     return f"the number {got!r}"
 
 
-def _make_loader():
+def _make_loader(base):
     import yaml
-
-    base = getattr(yaml, "CSafeLoader", None) or yaml.SafeLoader   # libyaml where built: ~5x faster
 
     class Loader(base):
         """A safe YAML loader that reads plain scalars as YAML 1.2's core schema, decimal only.
@@ -157,16 +155,24 @@ def _compose(text: str, source: str):
     """
     import yaml
 
-    global _LOADER
+    global _LOADER, _PY_LOADER
     if _LOADER is None:
-        _LOADER = _make_loader()
+        _PY_LOADER = _make_loader(yaml.SafeLoader)
+        _LOADER = _make_loader(getattr(yaml, "CSafeLoader", yaml.SafeLoader))   # libyaml where built: ~10x faster
     scan_yaml(text, source)
-    try:
-        loader = _LOADER(text)
+
+    def compose(loader_class):
+        loader = loader_class(text)
         try:
-            root = loader.get_single_node()
+            return loader.get_single_node()
         finally:
             loader.dispose()
+
+    try:
+        try:
+            root = compose(_LOADER)
+        except yaml.YAMLError:          # a bad file: read it again as PyYAML does, for its message (and what
+            root = compose(_PY_LOADER)  # libyaml refuses but PyYAML reads, e.g. an escaped lone surrogate)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         line = mark.line + 1 if mark is not None else None
@@ -215,7 +221,7 @@ def _compose(text: str, source: str):
     return walk(root, ()), lines
 
 
-_LOADER = None
+_LOADER = _PY_LOADER = None
 _YAML11 = None
 _YAML11_CONSTRUCTOR = None
 
