@@ -28,8 +28,9 @@ def test_the_corpus_covers_every_group_of_the_issue():
     cases = corpus.cases()
     groups = corpus.groups(cases)
     assert len(cases) >= 150
-    assert set(groups) == {"resources", "traceback", "loss", "numbers", "usage", "disk"}
-    assert all(len(members) >= 15 for members in groups.values())
+    assert set(groups) == {"resources", "traceback", "loss", "numbers", "usage", "disk",
+                           "yaml", "layout", "names", "aliasing"}
+    assert all(len(members) >= 12 for members in groups.values())
 
 
 def test_every_hostile_case_is_refused_cleanly_or_round_trips(tmp_path):

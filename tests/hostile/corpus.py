@@ -45,6 +45,10 @@ class Case:
     message: str | None = None         # a word the stderr line must contain (case-insensitive)
     replaced: dict = field(default_factory=dict)   # {file: its backup}: the file may change, the backup must
                                                    # hold its old bytes
+    stdout_has: str | None = None      # a word stdout must contain (case-insensitive): a check or diff report
+    max_stdout_lines: int | None = None   # a report stays bounded (a name over a whole column is one finding,
+                                          # not a million)
+    stdout_head: int = 5               # stdout_has must be within this many first lines (what matters first)
 
 
 def template() -> dict:
@@ -223,6 +227,32 @@ def fifo(name):
     def setup(folder, cache):
         os.mkfifo(folder / name)
     return setup
+
+
+def hardlink(name, target):
+    def setup(folder, cache):
+        os.link(folder / target, folder / name)
+    return setup
+
+
+def absolute_symlink(name, target):
+    def setup(folder, cache):
+        os.symlink(folder / target, folder / name)
+    return setup
+
+
+def _with_description(text: str) -> str:
+    """The template with motor.description given as a plain scalar ``text`` (raw YAML)."""
+    src = TEMPLATE.read_text()
+    start = src.index("  description: >-\n")
+    end = src.index("  speed_unit:", start)
+    return src[:start] + f"  description: {text}\n" + src[end:]
+
+
+def _with_sweep_name(text: str) -> str:
+    """The template with its first sweep's name given as the plain scalar ``text`` (raw YAML)."""
+    return raw_template_with({"    - name: 0-60 time over battery mass and gear ratio": f"    - name: {text}"})
+
 
 
 def symlink(name, target):
@@ -623,6 +653,147 @@ def cases() -> list[Case]:
              mount="full-edited"))
     add(Case("full_fs_new_output", g, ["build", "f150.yaml", "-o", "mnt/new.xlsx"], needs_root=True, mount="full"))
     add(Case("full_fs_export", g, ["export", "book.xlsx", "-o", "mnt/x.yaml"], needs_root=True, mount="full"))
+
+    # == YAML values that YAML 1.1 resolves to something else ===========================
+    g = "yaml"
+    built = dict(exit=0, one_line=False, allowed=("new.xlsx",))
+    # text keys get the text as written, and export gives it back (to evbook and to a YAML 1.1 reader)
+    for k, (key, raw, text) in enumerate((
+            ("name", "2021-02-30", "2021-02-30"), ("name", "2021-03-04", "2021-03-04"), ("notes", "yes", "yes"),
+            ("name", "1:30", "1:30"), ("name", "2021", "2021"), ("notes", "1.50", "1.50"), ("notes", "on", "on"),
+            ("name", "0x1F", "0x1F"), ("notes", "2001-12-14t21:59:43.10-05:00", "2001-12-14t21:59:43.10-05:00"),
+            ("name", "'2021-03-04'", "2021-03-04"), ("notes", '"no"', "no"), ("name", ".inf", ".inf"),
+            ("name", "1_000", "1_000"), ("notes", "=", "="))):
+        line = {"name": "name: Ford F-150 BEV conversion"}.get(key) or next(
+            ln for ln in TEMPLATE.read_text().splitlines() if ln.startswith("notes:"))
+        add(Case(f"text_{key}_{k}", g, ["build", "t.yaml", "-o", "new.xlsx"],
+                 write("t.yaml", raw_template_with({line: f"{key}: {raw}"})), post=post_export_text((key,), text),
+                 **built))
+    add(Case("text_motor_description_date", g, ["build", "t.yaml", "-o", "new.xlsx"],
+             write("t.yaml", _with_description("2021-02-30")),
+             post=post_export_text(("motor", "description"), "2021-02-30"), **built))
+    add(Case("text_sweep_name_yes", g, ["build", "t.yaml", "-o", "new.xlsx"],
+             write("t.yaml", _with_sweep_name("yes")), post=post_export_text(("studies", "sweeps", 0, "name"), "yes"),
+             **built))
+    # numbers given what YAML 1.1 reads as a date, a boolean, sexagesimal, hex, octal, 1_000: one line
+    for k, (old, new, key) in enumerate((
+            ("gear_ratio: 10", "gear_ratio: 1:30", "gear_ratio"), ("gear_ratio: 10", "gear_ratio: 0x1F", "gear_ratio"),
+            ("gear_ratio: 10", "gear_ratio: 010", "gear_ratio"), ("gear_ratio: 10", "gear_ratio: 1_0", "gear_ratio"),
+            ("gear_ratio: 10", "gear_ratio: yes", "gear_ratio"), ("gear_ratio: 10", "gear_ratio: 2021-03-04", "gear_ratio"),
+            ("gear_ratio: 10", "gear_ratio: 2021-02-30", "gear_ratio"), ("gear_ratio: 10", "gear_ratio: 0b1010", "gear_ratio"),
+            ("gear_ratio: 10", "gear_ratio: 0o12", "gear_ratio"), ("gear_ratio: 10", "gear_ratio: .NaN", "gear_ratio"),
+            ("drag_coefficient: 0.45", "drag_coefficient: 0:27", "drag_coefficient"),
+            ("efficiency: 0.75", "efficiency: off", "efficiency"),
+            ("  mass: 1000 lb", "  mass: 2021-03-04", "battery.mass"),
+            ("  mass: 4000 lb", "  mass: 4_000 lb", "vehicle.mass"),
+            ("    - [0, 350, 0.70]", "    - [0, 5:50, 0.70]", "motor.curve"),
+            ("    - [0, 350, 0.70]", "    - [0, 350, yes]", "motor.curve"),
+            ("name: Ford F-150 BEV conversion", "name: ~", "name"),
+            ("name: Ford F-150 BEV conversion", "name:", "name"),
+            ("  gear_ratio: 10", "  gear_ratio: 10\n  yes: 1", "yes"),
+            ("  mass: 4000 lb", "  mass: \u0664\u0660\u0660\u0660 lb", "vehicle.mass"))):
+        add(yaml_case(f"number_yaml11_{k}", g, raw_template_with({old: new}), message=key))
+    add(changed("cycle_inline_underscore_time", g, {"cycles": ["udds", {"name": "mine", "time_s": [0, "1_0"],
+                                                                       "speed_mps": [0, 1]}]}, message="time_s"))
+    add(changed("cycle_inline_source_long", g, {"cycles": ["udds", {"name": "mine", "time_s": [0, 10],
+                                                                   "speed_mps": [0, 1], "source": "s" * 2001}]},
+                message="2,000"))
+
+    # == rows taller than Excel allows (409 pt): the text in one cell, merged down; back exactly ==============
+    g = "layout"
+    for k, (what, text) in enumerate((
+            ("notes_5000_words", ("Long note " * 500)[:5000]), ("notes_1000_short_lines", "a\n" * 999 + "b"),
+            ("notes_32767_one_word", "x" * 32_767), ("notes_32767_lines", ("x" * 99 + "\n") * 327 + "y" * 67),
+            ("notes_tabs_and_newlines", ("col1\tcol2\n" * 2000)[:20_000]))):
+        add(Case(f"rows_{what}", g, ["build", "n.yaml", "-o", "new.xlsx"], write("n.yaml", dump(variant({"notes": text}))),
+                 post=both(post_row_heights, post_export_text(("notes",), text)), **built))
+    for k, text in enumerate(("line\n" * 399 + "end", ("word " * 400)[:2000], "d" * 2000)):
+        add(Case(f"rows_description_{k}", g, ["build", "n.yaml", "-o", "new.xlsx"],
+                 write("n.yaml", dump(variant({"motor.description": text}))),
+                 post=both(post_row_heights, post_export_text(("motor", "description"), text)), **built))
+    add(Case("rows_datasheet_description", g, ["build", "n.yaml", "-o", "new.xlsx"],
+             write("n.yaml", dump(variant({"motor": {"description": "w " * 999 + "w", "peak_torque": "360 N*m",
+                                                     "peak_power": "150 kW", "max_speed": "8810 rpm",
+                                                     "efficiency": 0.92}}))),
+             post=post_row_heights, **built))
+    add(Case("rows_sweep_name_200", g, ["build", "n.yaml", "-o", "new.xlsx"],
+             write("n.yaml", dump(variant({"studies.sweeps": [{"name": "s " * 99 + "s", "output": "cruise_motor_power",
+                                                               "x": {"input": "vehicle.mass", "start": "3000 lb",
+                                                                     "stop": "5000 lb", "points": 5}}]}))),
+             post=both(post_row_heights, post_export_text(("studies", "sweeps", 0, "name"), "s " * 99 + "s")), **built))
+    add(Case("rows_cycle_source_2000", g, ["build", "n.yaml", "-o", "new.xlsx"],
+             write("n.yaml", dump(variant({"cycles": ["udds", {"name": "mine", "time_s": [0, 10, 20],
+                                                               "speed_mps": [0, 5, 0], "source": "src " * 500}]}))),
+             post=post_row_heights, **built))
+    long_notes = ("Long note, built again from the workbook. " * 400)[:16_000]
+    add(Case("rows_notes_build_from", g, ["build", "n.yaml", "-o", "new.xlsx"],
+             write("n.yaml", dump(variant({"notes": long_notes}))),
+             post=both(post_row_heights, post_rebuild_from(("notes",), long_notes)), **built))
+
+    # == defined names edited to cover whole columns (Name Manager) ==============================
+    g = "names"
+    report = dict(exit=1, one_line=False, max_stdout_lines=500)   # the name first, then what its edit changed
+    for kind, cmds in (
+            ("names_motor_whole", (("export", 2, "whole column"), ("from", 2, "whole column"),
+                                   ("check", 1, "motor_speed"), ("diff", 1, "motor_speed"))),
+            ("names_motor_columns", (("export", 2, "whole column"), ("check", 1, "motor_speed"))),
+            ("names_motor_whole_used_to_the_end", (("export", 2, "600,000"), ("from", 2, "600,000"),
+                                                   ("check", 2, "600,000"), ("diff", 2, "600,000"))),
+            ("names_motor_row", (("export", 2, "whole row"), ("check", 1, "motor_speed"))),
+            ("names_motor_formula", (("export", 2, "motor_speed"), ("check", 1, "motor_speed"))),
+            ("names_motor_ref_error", (("export", 2, "motor_speed"), ("check", 1, "motor_speed"))),
+            ("names_motor_other_sheet", (("export", 2, "Inputs sheet"), ("check", 1, "motor_speed"))),
+            ("names_scalar_whole_column", (("export", 2, "battery_mass"), ("check", 1, "battery_mass"))),
+            ("names_cycle_whole", (("export", 2, "whole column"), ("from", 2, "whole column"),
+                                   ("check", 1, "cycle_mine_t0"))),
+            ("names_cycle_whole_used_to_the_end", (("export", 2, "600,000"), ("check", 2, "600,000"))),
+            ("names_extra_whole_sheet", (("check", 0, None),))):
+        for cmd, code, word in cmds:
+            argv = {"export": ["export", "hostile.xlsx", "-o", "out.yaml"],
+                    "from": ["build", "--from", "hostile.xlsx", "-o", "new.xlsx"],
+                    "check": ["check", "hostile.xlsx"], "diff": ["diff", "book.xlsx", "hostile.xlsx"]}[cmd]
+            kw = dict(message=word) if code == 2 else dict(report, exit=code, stdout_has=word) if code == 1 else \
+                dict(exit=0, one_line=False, max_stdout_lines=40)
+            if cmd == "diff" and code == 1:       # diff lists every cell of a changed name, largest change first
+                kw.update(max_stdout_lines=None, stdout_head=10)
+            add(Case(f"{kind}_{cmd}", g, argv, name_book(kind), **kw))
+    add(Case("names_motor_open_ended_export", g, ["export", "hostile.xlsx", "-o", "out.yaml"],
+             name_book("names_motor_open_ended"), exit=0, one_line=False, allowed=("out.yaml",),
+             post=post_export_motor_as_template))
+
+    # == an output that is an input =============================================================
+    g = "aliasing"
+    for force in ((), ("--force",)):
+        tag = "_force" if force else ""
+        add(Case(f"output_symlink_to_yaml{tag}", g, ["build", "f150.yaml", "-o", "link.xlsx", *force],
+                 symlink("link.xlsx", "f150.yaml"), message="input file"))
+        add(Case(f"output_hardlink_to_yaml{tag}", g, ["build", "f150.yaml", "-o", "hard.xlsx", *force],
+                 hardlink("hard.xlsx", "f150.yaml"), message="input file"))
+        add(Case(f"output_symlink_to_csv{tag}", g, ["build", "c.yaml", "-o", "trace.xlsx", *force],
+                 seq(write("trace.csv", "time [s],speed [m/s]\n0,0\n10,5\n20,0\n"),
+                     write("c.yaml", dump(variant({"cycles": ["udds", "trace.csv"]}))),
+                     symlink("trace.xlsx", "trace.csv")), message="drive-cycle file"))
+        add(Case(f"export_to_symlink_of_book{tag}", g, ["export", "book.xlsx", "-o", "book.yaml", *force],
+                 symlink("book.yaml", "book.xlsx"), message="workbook"))
+        add(Case(f"export_to_hardlink_of_book{tag}", g, ["export", "book.xlsx", "-o", "b.yml", *force],
+                 hardlink("b.yml", "book.xlsx"), message="workbook"))
+    add(Case("output_yaml_named_xlsx_dotdot", g, ["build", "v.xlsx", "-o", "sub/../v.xlsx", "--force"],
+             seq(write("v.xlsx", TEMPLATE.read_text()), mkdir("sub")), message="input file"))
+    add(Case("output_yaml_named_xlsx_dot", g, ["build", "v.xlsx", "-o", "./v.xlsx"],
+             write("v.xlsx", TEMPLATE.read_text()), message="input file"))
+    add(Case("output_symlink_chain_to_yaml", g, ["build", "f150.yaml", "-o", "l2.xlsx", "--force"],
+             seq(symlink("l1.xlsx", "f150.yaml"), symlink("l2.xlsx", "l1.xlsx")), message="input file"))
+    add(Case("output_absolute_symlink_to_yaml", g, ["build", "f150.yaml", "-o", "abs.xlsx", "--force"],
+             absolute_symlink("abs.xlsx", "f150.yaml"), message="input file"))
+    add(Case("output_hardlink_to_csv_in_sub", g, ["build", "c.yaml", "-o", "sub/t.xlsx", "--force"],
+             seq(write("trace.csv", "time [s],speed [m/s]\n0,0\n10,5\n20,0\n"),
+                 write("c.yaml", dump(variant({"cycles": ["udds", "trace.csv"]}))), mkdir("sub"),
+                 hardlink("sub/t.xlsx", "trace.csv")), message="drive-cycle file"))
+    add(Case("export_to_book_through_dotdot_link", g, ["export", "book.xlsx", "-o", "sub/../b.yaml", "--force"],
+             seq(mkdir("sub"), symlink("b.yaml", "book.xlsx")), message="workbook"))
+    # a workbook rebuilt --from itself, here through a link, is replaced and kept as a backup (README)
+    add(Case("from_book_onto_its_symlink", g, ["build", "--from", "book.xlsx", "-o", "link.xlsx"],
+             symlink("link.xlsx", "book.xlsx"), exit=0, one_line=False, replaced={"book.xlsx": "book.backup.xlsx"}))
     names = [c.name for c in out]
     assert len(names) == len(set(names)), sorted(n for n in names if names.count(n) > 1)
     return out
@@ -652,6 +823,147 @@ def _sub_with_book(immutable_dir=False):
         if immutable_dir:
             subprocess.run(["chattr", "+i", str(sub)], check=True, capture_output=True)
     return setup
+
+
+# ---------------------------------------------------------------------------
+# defined names edited as Excel's Name Manager allows (the zip edited in place: cached values kept)
+# ---------------------------------------------------------------------------
+def _sheet_part(zf, sheet: str) -> str:
+    """The worksheet part of ``sheet`` (``xl/worksheets/sheetN.xml``), from workbook.xml and its rels."""
+    book = zf.read("xl/workbook.xml").decode()
+    rid = re.search(rf'<sheet name="{re.escape(sheet)}" sheetId="\d+"(?: state="\w+")? r:id="(rId\d+)"', book).group(1)
+    rels = zf.read("xl/_rels/workbook.xml.rels").decode()
+    return "xl/" + re.search(rf'Id="{rid}"[^>]*Target="([^"]+)"', rels).group(1)
+
+
+def edited_names(changes: dict, cell: tuple | None = None, src: str = "base.xlsx"):
+    """A kind of hostile book: ``src`` with defined names redefined (``{name: new definition}``; a name
+    not in it is added) and optionally a text cell ``(sheet, "H1048576")`` added (a used range down to
+    Excel's last row)."""
+    def make(path: Path, cache: Path):
+        with zipfile.ZipFile(cache / src) as zin, zipfile.ZipFile(path, "w", zipfile.ZIP_DEFLATED) as zout:
+            part = _sheet_part(zin, cell[0]) if cell else None
+            for info in zin.infolist():
+                data = zin.read(info.filename)
+                if info.filename == "xl/workbook.xml":
+                    text = data.decode()
+                    for name, ref in changes.items():
+                        new = f'<definedName name="{name}">{ref}</definedName>'
+                        text, n = re.subn(rf'<definedName name="{re.escape(name)}">[^<]*</definedName>', new, text)
+                        if not n:
+                            text = text.replace("</definedNames>", new + "</definedNames>")
+                    data = text.encode()
+                elif info.filename == part:
+                    row = re.match(r"[A-Z]+(\d+)$", cell[1]).group(1)
+                    data = data.replace(b"</sheetData>", f'<row r="{row}"><c r="{cell[1]}" t="inlineStr"><is><t>x</t>'
+                                                         f'</is></c></row></sheetData>'.encode())
+                zout.writestr(info, data)
+    return make
+
+
+def inline_cycle_book(path: Path, cache: Path):
+    """A build of the template with an inline drive cycle (read back from the Cycles sheet by its names)."""
+    from evbook.workbook.build import build_workbook
+
+    d = variant({"cycles": ["udds", {"name": "mine", "time_s": [float(t) for t in range(30)],
+                                     "speed_mps": [min(t, 10.0) for t in range(30)], "source": "hand-made"}],
+                 "requirements.range_cycle": "udds"})
+    (cache / "inline.yaml").write_text(dump(d))
+    build_workbook(cache / "inline.yaml", path)
+
+
+WHOLE = {"motor_speed": "'Inputs'!$E$1:$E$1048576", "motor_torque": "'Inputs'!$F$1:$F$1048576",
+         "motor_efficiency": "'Inputs'!$G$1:$G$1048576"}
+NAME_BOOKS = {
+    "names_motor_whole": edited_names(WHOLE),
+    "names_motor_columns": edited_names({"motor_speed": "'Inputs'!$E:$E", "motor_torque": "'Inputs'!$F:$F",
+                                         "motor_efficiency": "'Inputs'!$G:$G"}),
+    "names_motor_open_ended": edited_names({"motor_speed": "'Inputs'!$E$68:$E$1048576",
+                                            "motor_torque": "'Inputs'!$F$68:$F$1048576",
+                                            "motor_efficiency": "'Inputs'!$G$68:$G$1048576"}),
+    "names_motor_whole_used_to_the_end": edited_names(WHOLE, cell=("Inputs", "H1048576")),
+    "names_motor_row": edited_names({"motor_speed": "'Inputs'!$68:$68"}),
+    "names_motor_formula": edited_names({"motor_speed": "SUM('Inputs'!$E$68:$E$76)"}),
+    "names_motor_ref_error": edited_names({"motor_speed": "#REF!"}),
+    "names_motor_other_sheet": edited_names({"motor_speed": "'Checks'!$E$68:$E$76"}),
+    "names_scalar_whole_column": edited_names({"battery_mass": "'Inputs'!$E:$E"}),
+    "names_cycle_whole": edited_names({"cycle_mine_t0": "'Cycles'!$P$1:$P$1048576",
+                                       "cycle_mine_t1": "'Cycles'!$P$1:$P$1048576",
+                                       "cycle_mine_v0": "'Cycles'!$Q$1:$Q$1048576",
+                                       "cycle_mine_v1": "'Cycles'!$Q$1:$Q$1048576"}, src="inline.xlsx"),
+    "names_cycle_whole_used_to_the_end": edited_names(
+        {"cycle_mine_t0": "'Cycles'!$P:$P", "cycle_mine_t1": "'Cycles'!$P:$P"}, cell=("Cycles", "B1048576"),
+        src="inline.xlsx"),
+    "names_extra_whole_sheet": edited_names({"everything": "'Cycles'!$A$1:$XFD$1048576"}),
+}
+
+
+def name_book(kind: str, name: str = "hostile.xlsx"):
+    """Setup: the cached name-edited workbook ``kind`` (made once per run) as ``name``."""
+    def setup(folder: Path, cache: Path):
+        if "cycle" in kind and not (cache / "inline.xlsx").exists():
+            inline_cycle_book(cache / "inline.xlsx", cache)
+        src = cache / f"{kind}.xlsx"
+        if not src.exists():
+            NAME_BOOKS[kind](src, cache)
+        os.link(src, folder / name)
+    return setup
+
+
+def post_export_motor_as_template(folder):
+    """post: what ``export`` wrote (out.yaml) holds the template's motor table, row for row."""
+    got = yaml.safe_load((folder / "out.yaml").read_text())["motor"]["curve"]
+    want = template()["motor"]["curve"]
+    return None if got == want else f"motor.curve read back as {got[:3]}..., not the template's {want[:3]}..."
+
+
+def post_export_text(field_path, expected, book_name="new.xlsx"):
+    """post: ``export`` of the built workbook, read by evbook's loader and by a YAML 1.1 reader (PyYAML),
+    gives back the text field exactly as written."""
+    def post(folder):
+        from evbook.io.export import to_yaml
+        from evbook.io.loader import _compose
+        from evbook.workbook.readback import read_inputs
+
+        text = to_yaml(read_inputs(folder / book_name))
+        for reader, data in (("evbook", _compose(text, "export")[0]), ("PyYAML", yaml.safe_load(text))):
+            node = data
+            for k in field_path:
+                node = node[k]
+            if node != expected or type(node) is not str:
+                return f"{'.'.join(map(str, field_path))} exported as {node!r} ({reader}), written {expected!r}"
+        return None
+    return post
+
+
+def post_rebuild_from(field_path, expected):
+    """post: ``build --from`` the built workbook: the text comes back exactly, and no row is above 409 pt."""
+    def post(folder):
+        from evbook.workbook.build import build_workbook
+
+        build_workbook(from_book=folder / "new.xlsx", output=folder / "again.xlsx")
+        try:
+            for p in (post_export_text(field_path, expected, "again.xlsx"), post_row_heights_of("again.xlsx")):
+                problem = p(folder)
+                if problem:
+                    return "after build --from: " + problem
+        finally:
+            (folder / "again.xlsx").unlink()
+        return None
+    return post
+
+
+def post_row_heights_of(book_name):
+    def post(folder):
+        import openpyxl
+
+        wb = openpyxl.load_workbook(folder / book_name)
+        for ws in wb.worksheets:
+            for r, dim in ws.row_dimensions.items():
+                if dim.height is not None and dim.height > 409:
+                    return f"{ws.title} row {r} is {dim.height} pt high (Excel's maximum is 409)"
+        return None
+    return post
 
 
 def groups(case_list) -> dict:

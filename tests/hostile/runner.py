@@ -31,6 +31,7 @@ import argparse  # noqa: E402
 import errno  # noqa: E402
 import hashlib  # noqa: E402
 import json  # noqa: E402
+import re  # noqa: E402
 import resource  # noqa: E402
 import shutil  # noqa: E402
 import signal  # noqa: E402
@@ -268,6 +269,14 @@ def run_cases(case_list, workdir: Path, jobs: int = 2, verbose=False) -> list[di
         lines = [ln for ln in err.splitlines() if ln.strip()]
         if "Traceback" in err:
             problems.append("traceback")
+        if re.search(r"\w+Warning: ", err):            # a Python warning, not evbook's own "warning:"
+            problems.append("python warning")
+        out_text = (folder.parent / f"{folder.name}.out").read_text(errors="replace")
+        head = "\n".join(out_text.splitlines()[:case.stdout_head])
+        if case.stdout_has and case.stdout_has.lower() not in head.lower():
+            problems.append(f"the first {case.stdout_head} stdout lines lack {case.stdout_has!r}")
+        if case.max_stdout_lines is not None and len(out_text.splitlines()) > case.max_stdout_lines:
+            problems.append(f"{len(out_text.splitlines())} stdout lines (at most {case.max_stdout_lines})")
         if case.one_line and len(lines) != 1:
             problems.append(f"{len(lines)} stderr lines")
         if case.message and lines and case.message.lower() not in lines[0].lower():
