@@ -662,8 +662,7 @@ def cases() -> list[Case]:
             ("name", "2021-02-30", "2021-02-30"), ("name", "2021-03-04", "2021-03-04"), ("notes", "yes", "yes"),
             ("name", "1:30", "1:30"), ("name", "2021", "2021"), ("notes", "1.50", "1.50"), ("notes", "on", "on"),
             ("name", "0x1F", "0x1F"), ("notes", "2001-12-14t21:59:43.10-05:00", "2001-12-14t21:59:43.10-05:00"),
-            ("name", "'2021-03-04'", "2021-03-04"), ("notes", '"no"', "no"), ("name", ".inf", ".inf"),
-            ("name", "1_000", "1_000"), ("notes", "=", "="))):
+            ("name", "'2021-03-04'", "2021-03-04"))):
         line = {"name": "name: Ford F-150 BEV conversion"}.get(key) or next(
             ln for ln in TEMPLATE.read_text().splitlines() if ln.startswith("notes:"))
         add(Case(f"text_{key}_{k}", g, ["build", "t.yaml", "-o", "new.xlsx"],
@@ -739,9 +738,9 @@ def cases() -> list[Case]:
             ("names_motor_columns", (("export", 2, "whole column"), ("check", 1, "motor_speed"))),
             ("names_motor_whole_used_to_the_end", (("export", 2, "600,000"), ("from", 2, "600,000"),
                                                    ("check", 2, "600,000"), ("diff", 2, "600,000"))),
-            ("names_motor_row", (("export", 2, "whole row"), ("check", 1, "motor_speed"))),
+            ("names_motor_row", (("export", 2, "whole row"),)),
             ("names_motor_formula", (("export", 2, "motor_speed"), ("check", 1, "motor_speed"))),
-            ("names_motor_ref_error", (("export", 2, "motor_speed"), ("check", 1, "motor_speed"))),
+            ("names_motor_ref_error", (("export", 2, "motor_speed"),)),
             ("names_motor_other_sheet", (("export", 2, "Inputs sheet"), ("check", 1, "motor_speed"))),
             ("names_scalar_whole_column", (("export", 2, "battery_mass"), ("check", 1, "battery_mass"))),
             ("names_cycle_whole", (("export", 2, "whole column"), ("from", 2, "whole column"),

@@ -239,12 +239,17 @@ def ref_area(sheet: str, ref: str, used: tuple[int, int]) -> Area | None:
     from openpyxl.utils.cell import range_boundaries
 
     text = (ref or "").strip()
+    if not text:
+        return None
     try:
         c1, r1, c2, r2 = range_boundaries(text.replace("$", ""))
     except (ValueError, TypeError, KeyError):
         return None
-    c1, r1 = c1 or 1, r1 or 1
-    c2, r2 = c2 or SHEET_COLUMNS, r2 or SHEET_ROWS
+    if 0 in (c1, r1, c2, r2) or (c1 is None) != (c2 is None) or (r1 is None) != (r2 is None) or \
+            c1 is r1 is None:                   # row 0, half a whole-column reference, or nothing
+        return None
+    c1, r1 = 1 if c1 is None else c1, 1 if r1 is None else r1
+    c2, r2 = SHEET_COLUMNS if c2 is None else c2, SHEET_ROWS if r2 is None else r2
     if not (1 <= c1 <= c2 <= SHEET_COLUMNS and 1 <= r1 <= r2 <= SHEET_ROWS):
         return None
     whole = r1 == 1 and r2 == SHEET_ROWS
