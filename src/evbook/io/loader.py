@@ -203,7 +203,7 @@ def _compose(text: str, source: str):
             for knode, vnode in node.value:
                 key = scalar(knode, ()) if isinstance(knode, yaml.ScalarNode) else None
                 if not isinstance(key, str):
-                    raise InputError(".".join(path + (str(key if key is not None else knode.value),)),
+                    raise InputError(".".join(path + (str(key) if key is not None else "(a list or mapping)",)),
                                      "keys must be text", line=knode.start_mark.line + 1, source=source)
                 key = str(key)
                 if key in out:
