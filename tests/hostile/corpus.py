@@ -9,8 +9,12 @@ memory limit and asserts: the exit code, exactly one line on stderr (for a
 refusal), no traceback, ``book.xlsx`` (and every other file present before)
 byte-identical, and no new file left behind (except ``allowed`` ones).
 
-Groups (the issue's headings): ``resources``, ``traceback``, ``loss``,
-``numbers``, ``usage``, ``disk``.
+Groups: ``resources``, ``traceback``, ``loss``, ``numbers``, ``usage``,
+``disk``; and ``yaml`` (plain scalars a YAML 1.1 reader takes for dates,
+booleans or other numbers), ``layout`` (text taller than Excel's 409-pt
+row), ``names`` (defined names edited in the Name Manager: whole columns,
+rows, other sheets, formulas, ``#REF!``), ``aliasing`` (an output that is an
+input, through links and other paths).
 """
 
 from __future__ import annotations
