@@ -23,7 +23,9 @@ Workbooks (.xlsx, untrusted zip files)
     :func:`check_xlsx` reads the zip directory before any parser sees the
     file: file size, parts, compressed and uncompressed size per part and in
     total, compression ratio, then counts the cells of each worksheet while
-    streaming it (bounded memory) against :data:`MAX_XLSX_CELLS`.
+    streaming it (bounded memory) against :data:`MAX_XLSX_CELLS`; the cells
+    the defined names cover, counted from their references before any is
+    read, against :data:`MAX_NAME_CELLS` (``evbook.workbook.readback``).
 Workbook layout
     :data:`MAX_FORMULA_LITERAL` (a string literal inside a formula),
     :data:`MAX_ROW_HEIGHT` (points), :data:`MAX_MOTOR_ROWS`,
@@ -74,6 +76,7 @@ MAX_PART_BYTES = 256 << 20          #: one part, uncompressed
 MAX_TOTAL_BYTES = 512 << 20         #: all parts, uncompressed
 MAX_RATIO = 200                     #: uncompressed / compressed, for parts above 1 MiB
 MAX_XLSX_CELLS = 600_000            #: cells of all worksheets together
+MAX_NAME_CELLS = 600_000            #: cells the defined names cover together (up to each sheet's last used cell)
 MAX_EXISTING_BYTES = MAX_XLSX_BYTES  #: an existing output file read for the comparison
 
 #: Physically meaningful SI ranges of each dimension [lower, upper], inclusive.
@@ -129,7 +132,7 @@ def InputError_line(message: str) -> InputError:       # noqa: N802 - an error f
 _PLAIN_TAGS = {None, "!"}
 
 
-def scan_yaml(text: str, source: str):
+def scan_yaml(text: str, source: str, parser=None):
     """Refuse YAML that is not plain data, or too big, before composing a node.
 
     Walks the event stream (PyYAML's parser is iterative) and stops at the
@@ -139,6 +142,8 @@ def scan_yaml(text: str, source: str):
     """
     import yaml
 
+    parser = parser or getattr(yaml, "CSafeLoader", yaml.SafeLoader)      # libyaml: ~10x faster
+
     def refuse(event, msg):
         line = event.start_mark.line + 1 if event.start_mark is not None else None
         return InputError("", msg, line=line, source=source)
@@ -147,7 +152,7 @@ def scan_yaml(text: str, source: str):
     # per open mapping: True while the next scalar is a key
     key_next: list = []
     try:
-        for ev in yaml.parse(text, Loader=yaml.SafeLoader):
+        for ev in yaml.parse(text, Loader=parser):
             if isinstance(ev, yaml.AliasEvent):
                 raise refuse(ev, f"YAML aliases (*{ev.anchor}) are not allowed in an input file: write the value out")
             if isinstance(ev, (yaml.ScalarEvent, yaml.MappingStartEvent, yaml.SequenceStartEvent)):
@@ -175,6 +180,8 @@ def scan_yaml(text: str, source: str):
                 depth -= 1
                 key_next.pop()
     except yaml.YAMLError:
+        if parser is not yaml.SafeLoader:   # libyaml scans ahead (and stops at its own 1,000 levels): scan the
+            return scan_yaml(text, source, yaml.SafeLoader)     # bad file again as PyYAML does, event by event
         return          # the composer reports syntax errors with its own message and line
 
 

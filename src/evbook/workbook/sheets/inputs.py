@@ -137,10 +137,10 @@ def write_powertrain_inputs(w, row: int) -> int:
                         "datasheet motor, T = min(peak_torque, peak_power / speed) up to max_speed"), b.f_subtitle)
         row += 1
         if not table and motor.description:
-            ws.write_string(row, 0, motor.description, b.f_wrap)
+            # across the table's columns, and down over as many rows as it needs (Excel: 409 pt a row)
+            rows = ws.write_text_block(row, 0, motor.description, b.f_wrap, width=100, last_col=MOTOR_TABLE.efficiency)
             b.define(f"{block}_description", SHEET_INPUTS, row, 0, unit="text")
-            ws.set_row(row, 30)
-            row += 1
+            row += rows
         for key in ("peak_torque", "peak_power", "max_speed", "efficiency") + AXLE_GEAR_KEYS:
             if key in items:
                 _input_row(w, row, items[key])
