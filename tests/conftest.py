@@ -72,3 +72,18 @@ def template_book(_template_book, tmp_path):
     out = tmp_path / "f150.xlsx"
     shutil.copyfile(_template_book, out)
     return out
+
+
+@pytest.fixture(scope="session")
+def template_books(tmp_path_factory):
+    """Every template (templates/*.yaml) built once: {stem: xlsx path}."""
+    from evbook.workbook.build import build_workbook
+    from vehicles import ROOT
+
+    root = tmp_path_factory.mktemp("templates")
+    out = {}
+    for y in sorted((ROOT / "templates").glob("*.yaml")):
+        x = root / f"{y.stem}.xlsx"
+        build_workbook(y, x)
+        out[y.stem] = x
+    return out

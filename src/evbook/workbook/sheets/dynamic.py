@@ -16,6 +16,7 @@ from xlsxwriter.utility import xl_rowcol_to_cell
 
 from ...io.units import M_PER_FT, MPS_PER_MPH, NM_PER_LBF_FT, RPM_PER_RAD_S, W_PER_HP
 from ...model.dynamic import TRACE_DT, DynamicResults, watched_inputs
+from ..array_rule import table_changed_formula
 from ..layout import MOTOR_TABLE, SHEET_DYN, SHEET_INPUTS, SHEET_TRACE, SIMULATED_WITH
 from ..formula_meaning import constant
 
@@ -251,8 +252,7 @@ def _simulated_with(w, row, stale_row):
         for i, v in enumerate(values):
             ws.write_number(first + i, col0, float(v), b.f_python)
         ref = f"{xl_rowcol_to_cell(first, col0)}:{xl_rowcol_to_cell(first + n - 1, col0)}"
-        b.formula(ws, row, c.changed, f"=SUMPRODUCT(ABS({name}-{ref}))>1E-12*SUMPRODUCT(ABS({ref}))", False,
-                  b.f_formula_gen)
+        b.formula(ws, row, c.changed, table_changed_formula(name, ref), False, b.f_formula_gen)
         row += 1
     last = row - 1
     ws.conditional_format(first, c.changed, last, c.changed, {"type": "cell", "criteria": "==", "value": "TRUE", "format": b.f_bad})
