@@ -492,3 +492,54 @@ def test_units_from_the_names_sheet_are_shown(tmp_path):
     doc = json.loads(run_diff(a, b, fmt="json")[0])
     units = {c["key"]: c["unit"] for c in doc["changes"]}
     assert units["range_max_distance"] == "km" and units["cruise_battery_current"] == "A"
+
+
+# --------------------------------------------------------------------------
+# Names of whole rows or columns (as Gnumeric saves print titles); internal errors
+# --------------------------------------------------------------------------
+
+
+def _with_names(src: Path, dest: Path, names_xml: str) -> Path:
+    """``src`` with ``<definedName>`` elements added to xl/workbook.xml (every other part byte for byte)."""
+    with zipfile.ZipFile(src) as z, zipfile.ZipFile(dest, "w", zipfile.ZIP_DEFLATED) as out:
+        for info in z.infolist():
+            data = z.read(info.filename)
+            if info.filename == "xl/workbook.xml":
+                text = data.decode("utf-8")
+                assert "</definedNames>" in text
+                data = text.replace("</definedNames>", names_xml + "</definedNames>").encode("utf-8")
+            out.writestr(info, data)
+    return dest
+
+
+def test_print_titles_saved_as_sheet_names_of_whole_rows_are_no_change(books, tmp_path):
+    # Gnumeric saves each sheet's print titles as <definedName name="Print_Titles" localSheetId="2">Inputs!$6:$6,
+    # without the _xlnm. prefix; openpyxl keeps such a name among the sheet's names
+    book = _with_names(books["f150"], tmp_path / "titles.xlsx",
+                       '<definedName name="Print_Titles" localSheetId="2">Inputs!$6:$6</definedName>'
+                       '<definedName name="Print_Area" localSheetId="3">SteadyState!$A:$H</definedName>')
+    text, code = run_diff(books["f150"], book)
+    assert code == 0, text
+
+
+def test_a_name_of_whole_columns_is_compared_by_its_definition(books, tmp_path):
+    book = _with_names(books["f150"], tmp_path / "column.xlsx",
+                       '<definedName name="typed_column">Inputs!$C:$C</definedName>')
+    doc, code = _json_diff(books["f150"], book)
+    assert code == 1
+    change = _by_key(doc)["typed_column"]
+    assert change["change"] == "added" and change["new_type"] == "definition" and change["new"] == "Inputs!$C:$C"
+
+
+def test_an_internal_error_is_not_reported_as_an_unreadable_workbook(books, monkeypatch):
+    from evbook.verify import diff as diff_mod
+
+    def broken(*args):
+        return None + 1          # evbook's own bug, on a readable workbook
+
+    monkeypatch.setattr(diff_mod, "_read_units", broken)
+    with pytest.raises(errors.InternalError) as info:
+        read_computed(books["f150"])
+    text = str(info.value)
+    assert "internal error" in text and "TypeError" in text and "cannot read" not in text
+    assert "\n" not in text and info.value.exit_code == 2

@@ -56,3 +56,9 @@ class UnreadableWorkbook(EvbookError):
     """A file is not a readable evbook workbook (missing, not xlsx, corrupted, foreign)."""
 
     exit_code = 2
+
+
+class InternalError(EvbookError):
+    """evbook itself failed on a file it could read (a bug to report), as opposed to :class:`UnreadableWorkbook`."""
+
+    exit_code = 2

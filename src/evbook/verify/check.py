@@ -36,6 +36,7 @@ from pathlib import Path
 from ..errors import EvbookError, InputError
 from ..io.loader import from_data
 from ..io.typed_inputs import cells_by_key, differences
+from ..io.xlsx_open import load_workbook
 from ..model.pipeline import compute_models
 from ..workbook.build_record import read_record
 from ..workbook.formula_meaning import difference, formula_tokens
@@ -148,7 +149,6 @@ class _Cells:
 def _read_cells(path, wb) -> _Cells:
     """Formulas and names of `wb` and every cached value of `path`: from `wb` itself when it is a
     :class:`~evbook.workbook.readback.Snapshot` read in one pass, else from one more ``data_only`` load."""
-    import openpyxl
     from openpyxl.cell.read_only import EmptyCell
 
     formulas = engines._formula_cells_of(wb) if wb is not None else {}
@@ -164,7 +164,7 @@ def _read_cells(path, wb) -> _Cells:
                 values[(title, coord)] = (engines.EngineError(str(value)) if kind == "e"
                                           else engines._plain(value, wb.epoch))
         return _Cells(formulas, values, names)
-    ro = openpyxl.load_workbook(str(path), data_only=True, read_only=True)
+    ro = load_workbook(str(path), data_only=True, read_only=True)
     try:
         for ws in ro.worksheets:
             for row in ws.iter_rows():

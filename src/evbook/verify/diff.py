@@ -6,7 +6,10 @@ What is compared, in this order:
    keyed ``"Sheet!name"``): the value of its cell, or of every cell of its
    range, one entry per cell, ``motor_speed[0]``, ``motor_speed[1]``, ...
    in row order. A name that is not a reference (a constant, a formula) is
-   compared by its definition text. Built-in ``_xlnm.`` names are left out.
+   compared by its definition text, and so is a name of whole rows or columns.
+   Built-in ``_xlnm.`` names are left out, and so are the print titles and
+   areas Gnumeric saves as sheet-scoped ``Print_Titles`` and ``Print_Area``
+   without that prefix.
 2. Every *computed* cell, by sheet (in workbook order) and address (row by
    row): every formula cell, by its cached value (openpyxl ``data_only=True``,
    read only, never saved), and every *Python-computed* cell, as listed by
@@ -75,10 +78,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from ..errors import EvbookError, UnreadableWorkbook
+from ..errors import EvbookError, InternalError, UnreadableWorkbook
 from ..io.limits import MAX_XLSX_BYTES, check_xlsx
 from ..io.safefile import open_regular, regular_file_problem
 from ..io.typed_inputs import cells_by_key, differences, show
+from ..io.xlsx_open import load_workbook, raised_by_parser
 from ..workbook.build import build_workbook
 from ..workbook.build_record import read_record
 from ..workbook.layout import NAMES, SHEET_NAMES
@@ -293,13 +297,35 @@ def _load_bytes(path) -> bytes:
     return data
 
 
+#: Print settings that Gnumeric saves as sheet-scoped names without the ``_xlnm.`` prefix of the built-in
+#: names (Excel, LibreOffice and xlsxwriter write ``_xlnm.Print_Titles``, which openpyxl keeps apart).
+_PRINT_NAMES = frozenset({"print_titles", "print_area"})
+
+
+def _builtin(name: str, scoped: bool) -> bool:
+    return name.startswith("_xlnm.") or (scoped and name.lower() in _PRINT_NAMES)
+
+
 def _name_areas(dn) -> list[tuple[str, str]] | None:
-    """``[(sheet, "A1:B3"), ...]`` of a defined name, or None if not a reference."""
+    """``[(sheet, "A1:B3"), ...]`` of a defined name, or None if not a reference to cells (then it is compared
+    by its definition text): a constant, a formula, or whole rows or columns (``Inputs!$6:$6``)."""
+    from openpyxl.utils.cell import range_boundaries
+
     try:
         dests = list(dn.destinations)
     except Exception:            # openpyxl cannot tokenise the definition
         return None
-    return [(sheet, ref.replace("$", "")) for sheet, ref in dests] or None
+    areas = []
+    for sheet, ref in dests:
+        ref = ref.replace("$", "")
+        try:
+            bounds = range_boundaries(ref)
+        except (ValueError, TypeError):
+            return None
+        if None in bounds:       # whole rows or columns: no cells to list
+            return None
+        areas.append((sheet, ref))
+    return areas or None
 
 
 def _cells_of(ref: str) -> list[tuple[int, int]]:
@@ -310,21 +336,20 @@ def _cells_of(ref: str) -> list[tuple[int, int]]:
 
 
 def _read(path, data: bytes, python_hint=None) -> Computed:
-    import openpyxl
     from openpyxl.cell.read_only import EmptyCell
     from openpyxl.utils.cell import get_column_letter
 
     out = Computed(str(path))
     # Pass 1, formulas and styles: which cells are computed, and the values of
     # the Python-computed constants.
-    wb = openpyxl.load_workbook(io.BytesIO(data), read_only=True, data_only=False)
+    wb = load_workbook(io.BytesIO(data), read_only=True, data_only=False)
     try:
         scopes = [("", wb.defined_names)]
         scopes += [(ws.title + "!", ws.defined_names) for ws in wb.worksheets]
         names = []                                     # (key, areas or definition text)
         for prefix, table in scopes:
             for name in sorted(table, key=str.lower):
-                if name.startswith("_xlnm."):
+                if _builtin(name, scoped=bool(prefix)):
                     continue
                 dn = table[name]
                 names.append((prefix + name, _name_areas(dn), dn.attr_text))
@@ -359,7 +384,7 @@ def _read(path, data: bytes, python_hint=None) -> Computed:
     # Pass 2, cached values (read only: a workbook loaded with data_only=True
     # is never saved).
     values: dict[tuple[str, int, int], Value] = {}
-    wb = openpyxl.load_workbook(io.BytesIO(data), read_only=True, data_only=True)
+    wb = load_workbook(io.BytesIO(data), read_only=True, data_only=True)
     try:
         for ws in wb.worksheets:
             for row in ws.iter_rows():
@@ -439,9 +464,8 @@ def _fill_uncached(values: dict, formula_text: dict, names: list) -> int:
 
 def _read_inputs(out: Computed, data: bytes) -> None:
     """The inputs as typed (unvalidated: a bad cell is shown as it stands), for the inputs section."""
-    import openpyxl
 
-    wb = Snapshot(openpyxl.load_workbook(io.BytesIO(data), read_only=True))
+    wb = Snapshot(load_workbook(io.BytesIO(data), read_only=True))
     try:
         raw, cells = read_raw(wb, out.label)
     except EvbookError:
@@ -470,11 +494,19 @@ def read_computed(path, python_hint=None) -> Computed:
     data = _load_bytes(path)
     try:
         return _read(path, data, python_hint)
-    except UnreadableWorkbook:
+    except EvbookError:
         raise
-    except Exception as exc:     # any parse failure of an untrusted file
+    except Exception as exc:
+        if not isinstance(exc, MemoryError) and not raised_by_parser(exc):
+            # evbook's own code failed on what the parser gave it: a bug, not a file that is not a workbook
+            raise InternalError(
+                f"{path}: internal error of evbook diff while comparing the workbook ({type(exc).__name__}: "
+                f"{_one_line(exc)}); please report it with the file") from exc
+        # a parse failure of an untrusted file
         raise UnreadableWorkbook(
             f"{path}: cannot read the workbook ({type(exc).__name__}: {_one_line(exc)})") from None
+
+
 
 
 # --------------------------------------------------------------------------

@@ -75,6 +75,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from ..io.xlsx_open import load_workbook
+
 __all__ = [
     "EngineError",
     "EngineUnavailable",
@@ -245,9 +247,7 @@ def _load(path, data_only):
     """The workbook in openpyxl's read-only mode (cells only, no charts or styles: several times faster),
     each sheet's recorded size ignored (``reset_dimensions``), so a file that records a wrong one loses no
     cell. Read it row by row (``iter_rows``), never cell by cell."""
-    import openpyxl
-
-    wb = openpyxl.load_workbook(os.fspath(path), data_only=data_only, read_only=True)
+    wb = load_workbook(os.fspath(path), data_only=data_only, read_only=True)
     for ws in wb.worksheets:
         ws.reset_dimensions()
     return wb
@@ -367,9 +367,7 @@ def defined_names(path, include_local=False) -> dict[str, tuple[str, str]]:
         formulas, unions, ``#REF!``) and hidden or built-in ``_xlnm.`` names
         are left out.
     """
-    import openpyxl
-
-    wb = openpyxl.load_workbook(os.fspath(path), read_only=True)
+    wb = load_workbook(os.fspath(path), read_only=True)
     try:
         scopes = [("", wb.defined_names)]
         if include_local:

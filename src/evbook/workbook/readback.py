@@ -16,7 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import InputError, UnreadableWorkbook
+from ..errors import EvbookError, InputError, InternalError, UnreadableWorkbook
+from ..io.xlsx_open import load_workbook, raised_by_parser
 from ..io.limits import MAX_XLSX_BYTES, LimitExceeded, check_xlsx
 from ..io.safefile import open_regular, regular_file_problem
 from ..io import inputs as inputs_mod
@@ -46,8 +47,6 @@ def open_workbook(path, data_only=False, data: bytes | None = None, snapshot: bo
     """
     import io
 
-    import openpyxl
-
     path = Path(path)
     if data is None:
         if not os.path.lexists(path):
@@ -62,12 +61,18 @@ def open_workbook(path, data_only=False, data: bytes | None = None, snapshot: bo
     check_xlsx(path, data)
     try:
         if snapshot:
-            wb = Snapshot(openpyxl.load_workbook(io.BytesIO(data), data_only=data_only, read_only=True))
+            wb = Snapshot(load_workbook(io.BytesIO(data), data_only=data_only, read_only=True))
         else:
-            wb = openpyxl.load_workbook(io.BytesIO(data), data_only=data_only)
+            wb = load_workbook(io.BytesIO(data), data_only=data_only)
     except MemoryError:
         raise LimitExceeded(f"{path}: the workbook does not fit in memory") from None
+    except EvbookError:
+        raise
     except Exception as exc:  # openpyxl raises many kinds for damaged files
+        if not raised_by_parser(exc):      # evbook's own code failed on what openpyxl read: a bug
+            detail = " ".join(str(exc).split())
+            raise InternalError(f"{path}: internal error of evbook while reading the workbook "
+                                f"({type(exc).__name__}: {detail}); please report it with the file") from exc
         raise UnreadableWorkbook(f"{path}: cannot read the workbook ({type(exc).__name__}: {exc})".splitlines()[0]) \
             from None
     if "checks_master" not in wb.defined_names or SHEET_INPUTS not in wb.sheetnames:
