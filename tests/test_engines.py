@@ -14,6 +14,7 @@ from pathlib import Path
 import pytest
 import xlsxwriter
 
+from _gnumeric import require_gnumeric
 from _lo import require_libreoffice
 from evbook.verify import engines
 from evbook.verify.engines import (
@@ -396,6 +397,35 @@ def test_libreoffice_recalculates_instead_of_trusting_the_cache(tmp_path):
     assert compare(EXPECTED, got) == []
 
 
+def test_missing_gnumeric_is_reported(monkeypatch, tmp_path, book):
+    monkeypatch.setenv("EVBOOK_SSCONVERT", str(tmp_path / "no-such-ssconvert"))
+    assert engines.gnumeric_available() is False
+    with pytest.raises(EngineUnavailable):
+        engines.recalculate_gnumeric([book])
+    monkeypatch.delenv("EVBOOK_SSCONVERT")
+    monkeypatch.setenv("PATH", str(tmp_path))
+    monkeypatch.setattr(engines, "_SSCONVERT_PLACES", ())
+    with pytest.raises(EngineUnavailable, match="apt-get install -y --no-install-recommends gnumeric"):
+        engines.find_ssconvert()
+    monkeypatch.setenv("CI", "true")
+    with pytest.raises(pytest.fail.Exception, match="required when CI=true"):
+        require_gnumeric()
+    monkeypatch.setenv("CI", "false")
+    with pytest.raises(pytest.skip.Exception, match="not installed"):
+        require_gnumeric()
+
+
+@pytest.mark.gnumeric
+def test_gnumeric_recalculates_instead_of_trusting_the_cache(tmp_path):
+    require_gnumeric()
+    # Cached values all 0: only a real recalculation gives the right results.
+    stale = build_book(tmp_path / "stale.xlsx", cached=False)
+    assert compare(EXPECTED, cached_values(stale)) != []
+    got = engines.recalculate_gnumeric(stale)[stale]
+    assert set(got) == set(EXPECTED)
+    assert compare(EXPECTED, got) == []
+
+
 @pytest.mark.libreoffice
 def test_libreoffice_and_formulas_agree_on_several_files(tmp_path, book):
     require_libreoffice()
@@ -439,3 +469,14 @@ def test_libreoffice_timeout_kills_soffice(tmp_path, book):
         recalculate_libreoffice([book], timeout=0.05)
     assert time.monotonic() - start < 30
     assert os.listdir(tmp_path) == ["book.xlsx"]
+
+
+def test_check_with_gnumeric_missing_is_one_line(monkeypatch, tmp_path, template_book):
+    from click.testing import CliRunner
+
+    from evbook.cli import main
+
+    monkeypatch.setenv("EVBOOK_SSCONVERT", str(tmp_path / "no-such-ssconvert"))
+    result = CliRunner().invoke(main, ["check", str(template_book), "--engine", "gnumeric"])
+    assert result.exit_code == 2, result.output
+    assert result.output.startswith("evbook: error: --engine gnumeric: ") and result.output.count("\n") == 1

@@ -93,11 +93,12 @@ def build(input_file: Path | None, from_book: Path | None, output: Path | None, 
 
 @main.command()
 @click.argument("book", type=click.Path(dir_okay=False, path_type=Path))
-@click.option("--engine", type=click.Choice(["auto", "xleval", "libreoffice", "formulas"]), default="auto",
-              show_default=True,
+@click.option("--engine", type=click.Choice(["auto", "xleval", "libreoffice", "gnumeric", "formulas"]),
+              default="auto", show_default=True,
               help="Engine that recalculates every formula from the file's constants: xleval (auto; evbook's fast "
                    "Excel-formula evaluator, which shares no code with the model; a formula it does not implement "
-                   "falls back to LibreOffice), LibreOffice headless, or the slower pure-Python formulas package.")
+                   "falls back to LibreOffice), LibreOffice headless, Gnumeric (ssconvert --recalc), or the slower "
+                   "pure-Python formulas package.")
 @click.option("--rtol", type=click.FloatRange(min=0), default=1e-9, show_default=True,
               help="Relative tolerance of the comparisons.")
 def check(book: Path, engine: str, rtol: float):

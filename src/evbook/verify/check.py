@@ -21,8 +21,10 @@ unreadable file. A workbook saved unchanged by LibreOffice or Excel checks
 clean: their rewrites of formula text (15-digit constants, ``FALSE()``,
 ``_xlfn.``, ``$``...) do not change the meaning.
 
-Engines: ``libreoffice`` (headless, run in parallel with the Python model;
-the default when installed, ``auto``) or ``formulas`` (pure Python, slower).
+Engines: ``xleval`` (``auto``, evbook's own evaluator), ``libreoffice``
+(headless, run in parallel with the Python model), ``gnumeric``
+(``ssconvert --recalc``, in parallel too) or ``formulas`` (pure Python,
+slower).
 """
 
 from __future__ import annotations
@@ -45,7 +47,7 @@ from ..workbook.readback import name_ref, open_workbook, read_raw
 from ..workbook.writer import render
 from . import engines, xleval
 
-ENGINES = ("auto", "xleval", "libreoffice", "formulas")
+ENGINES = ("auto", "xleval", "libreoffice", "gnumeric", "formulas")
 
 #: Python-computed results named first among the examples of stale cells.
 _HEADLINE = ("zero_to_sixty_time", "peak_battery_power", "peak_motor_power", "traction_limited_share",
@@ -315,8 +317,30 @@ def _libreoffice_values(path: Path) -> dict:
         return _read_cells(copy, None).values
 
 
+def _gnumeric_values(path: Path) -> dict:
+    """Gnumeric's recalculated values of every cell (``ssconvert --recalc``; read back once, read only)."""
+    with tempfile.TemporaryDirectory(prefix="evbook-check-gnumeric-") as tmp:
+        copy, = engines.gnumeric_recalc_files([path], tmp)
+        return _read_cells(copy, None).values
+
+
 def _start_engine(engine: str, path: Path):
-    """Start the recalculation; returns a callable giving ``{cell: value}`` (LibreOffice runs meanwhile)."""
+    """Start the recalculation; returns a callable giving ``{cell: value}`` (LibreOffice or Gnumeric runs
+    meanwhile)."""
+    if engine == "gnumeric":
+        pool = ThreadPoolExecutor(max_workers=1)
+        future = pool.submit(_gnumeric_values, path)
+
+        def result():
+            try:
+                return future.result()
+            except engines.EngineUnavailable as exc:
+                raise EvbookError(f"--engine gnumeric: {exc}") from None
+            except engines.GnumericError as exc:
+                raise EvbookError(f"Gnumeric could not recalculate {path}: {str(exc).splitlines()[0]}") from None
+            finally:
+                pool.shutdown(wait=False)
+        return result
     if engine == "libreoffice":
         pool = ThreadPoolExecutor(max_workers=1)
         future = pool.submit(_libreoffice_values, path)

@@ -3,7 +3,7 @@
 A workbook written by xlsxwriter carries, for every formula, a cached value that
 evbook computed in Python. Spreadsheet readers that do not recalculate show that
 cached value, so it must be what a real spreadsheet computes from the formula.
-This module checks that with two engines that do not share code with evbook:
+This module checks that with engines that do not share code with evbook:
 
 ``formulas`` (pure Python, always installed)
     :func:`recalculate_formulas`, or :class:`FormulasModel` to recalculate the
@@ -12,6 +12,13 @@ LibreOffice headless (optional, ``soffice`` on the PATH)
     :func:`recalculate_libreoffice` converts the workbooks with a private user
     profile that forces a full recalculation on load, then reads the new
     cached values back.
+Gnumeric (optional, ``ssconvert`` on the PATH)
+    :func:`recalculate_gnumeric` runs ``ssconvert --recalc`` on each workbook,
+    which recalculates every formula with Gnumeric's own engine and saves it as
+    .xlsx, then reads the new cached values back. Gnumeric evaluates a function
+    nested in SUMPRODUCT by implicit intersection where Excel and LibreOffice
+    evaluate it over the whole array; evbook writes no such formula
+    (:mod:`evbook.workbook.array_rule`).
 
 Both return ``{(sheet, "A1"): value}`` for the formula cells, like
 :func:`cached_values` does for the values stored in the file, and
@@ -81,6 +88,7 @@ __all__ = [
     "EngineError",
     "EngineUnavailable",
     "FormulasModel",
+    "GnumericError",
     "LibreOfficeError",
     "Mismatch",
     "UnsupportedWorkbook",
@@ -90,11 +98,15 @@ __all__ = [
     "compare",
     "defined_names",
     "find_soffice",
+    "find_ssconvert",
     "formula_cells",
+    "gnumeric_available",
+    "gnumeric_recalc_files",
     "is_error",
     "libreoffice_available",
     "libreoffice_recalc_files",
     "recalculate_formulas",
+    "recalculate_gnumeric",
     "recalculate_libreoffice",
 ]
 
@@ -803,6 +815,191 @@ def recalculate_libreoffice(paths, outdir=None, timeout=None) -> dict[Any, dict[
         return {
             p: _read_values(copy, formula_cells(p)) for p, copy in zip(items, copies, strict=True)
         }
+
+
+# --------------------------------------------------------------------------
+# Gnumeric
+# --------------------------------------------------------------------------
+
+_SSCONVERT_PLACES = ("/usr/bin/ssconvert", "/usr/local/bin/ssconvert", "/opt/homebrew/bin/ssconvert")
+
+
+class GnumericError(RuntimeError):
+    """``ssconvert`` ran but did not produce the recalculated workbook.
+
+    Parameters
+    ----------
+    message : str
+        What went wrong.
+    stdout, stderr : str, optional
+        What ``ssconvert`` printed.
+    """
+
+    def __init__(self, message, stdout="", stderr=""):
+        self.stdout = stdout
+        self.stderr = stderr
+        detail = "\n".join(s.strip() for s in (stdout, stderr) if s and s.strip())
+        super().__init__(f"{message}\n{detail}" if detail else message)
+
+
+def find_ssconvert() -> str:
+    """Locate Gnumeric's ``ssconvert`` program.
+
+    Looks at the ``EVBOOK_SSCONVERT`` environment variable, then ``ssconvert``
+    on the PATH, then the usual install folders.
+
+    Returns
+    -------
+    str
+        Path of the program.
+
+    Raises
+    ------
+    EngineUnavailable
+        Gnumeric is not installed.
+    """
+    env = os.environ.get("EVBOOK_SSCONVERT")
+    if env:
+        found = shutil.which(env)
+        if found:
+            return found
+        raise EngineUnavailable(f"EVBOOK_SSCONVERT={env!r} is not an executable program")
+    found = shutil.which("ssconvert")
+    if found:
+        return found
+    for place in _SSCONVERT_PLACES:
+        if os.path.isfile(place) and os.access(place, os.X_OK):
+            return place
+    raise EngineUnavailable(
+        "Gnumeric is not installed (no 'ssconvert' on the PATH). On Debian/Ubuntu: "
+        "apt-get install -y --no-install-recommends gnumeric"
+    )
+
+
+def gnumeric_available() -> bool:
+    """Tell whether :func:`find_ssconvert` finds Gnumeric.
+
+    Returns
+    -------
+    bool
+    """
+    try:
+        find_ssconvert()
+    except EngineUnavailable:
+        return False
+    return True
+
+
+def _run_ssconvert(ssconvert, src: Path, target: Path, timeout: float) -> None:
+    with tempfile.TemporaryDirectory(prefix="evbook-gnumeric-home-") as home:
+        env = dict(os.environ, HOME=home)          # its settings and caches go to a throw-away folder
+        proc = subprocess.Popen([ssconvert, "--recalc", str(src), str(target)], stdin=subprocess.DEVNULL,
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
+                                start_new_session=True)
+        try:
+            out, err = proc.communicate(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            try:
+                os.killpg(proc.pid, signal.SIGKILL)
+            except (ProcessLookupError, PermissionError):
+                proc.kill()
+            out, err = proc.communicate()
+            raise GnumericError(f"ssconvert did not finish recalculating {src} in {timeout:g} s", out, err) from None
+    if proc.returncode != 0:
+        raise GnumericError(f"ssconvert exited with status {proc.returncode}", out, err)
+    if not target.is_file():
+        raise GnumericError(f"ssconvert did not write {target}", out, err)
+
+
+def gnumeric_recalc_files(paths, outdir, timeout=None) -> list[Path]:
+    """Write Gnumeric-recalculated copies of workbooks (``ssconvert --recalc IN.xlsx OUT.xlsx``).
+
+    Gnumeric opens each workbook, recalculates every formula with its own
+    engine and saves it as .xlsx (one ``ssconvert`` call per file: it converts
+    one file at a time; about 0.3-0.8 s each).
+
+    Parameters
+    ----------
+    paths : path or iterable of paths
+        .xlsx files. Their file names must differ.
+    outdir : str or os.PathLike
+        Folder for the copies (created if needed); a copy keeps its original's
+        name with the suffix ``.xlsx``.
+    timeout : float, optional
+        Seconds allowed per ``ssconvert`` call; default 120.
+
+    Returns
+    -------
+    list of pathlib.Path
+        The copies, in the order of `paths`.
+
+    Raises
+    ------
+    EngineUnavailable
+        Gnumeric is not installed.
+    GnumericError
+        ``ssconvert`` failed, timed out (it is then killed) or did not write a copy.
+    FileNotFoundError
+        An input file does not exist.
+    ValueError
+        Two inputs would have the same copy, or a copy would replace its original.
+    """
+    ssconvert = find_ssconvert()
+    files = [Path(p).resolve() for p in _as_path_list(paths)]
+    outdir = Path(outdir).resolve()
+    for f in files:
+        if not f.is_file():
+            raise FileNotFoundError(f"no such workbook: {f}")
+        if outdir / (f.stem + ".xlsx") == f:
+            raise ValueError(f"converting {f} into {outdir} would overwrite it")
+    targets = [outdir / (f.stem + ".xlsx") for f in files]
+    if len(set(targets)) != len(targets):
+        raise ValueError("two workbooks have the same file name; convert them separately")
+    outdir.mkdir(parents=True, exist_ok=True)
+    for f, t in zip(files, targets, strict=True):
+        if t.exists():
+            t.unlink()
+        _run_ssconvert(ssconvert, f, t, timeout if timeout is not None else 120)
+    return targets
+
+
+def recalculate_gnumeric(paths, outdir=None, timeout=None) -> dict[Any, dict[Cell, Any]]:
+    """Recalculate workbooks with Gnumeric (``ssconvert --recalc``) and read the results.
+
+    Parameters
+    ----------
+    paths : path or iterable of paths
+        .xlsx files.
+    outdir : str or os.PathLike, optional
+        Keep the recalculated copies there; by default they go to a temporary
+        folder that is removed afterwards.
+    timeout : float, optional
+        Seconds allowed per ``ssconvert`` call.
+
+    Returns
+    -------
+    dict
+        ``{path: {(sheet, "A1"): value}}`` for the cells that are formulas in
+        the original, keyed by the items of `paths` as given. Gnumeric writes
+        numbers to full double precision (not rounded to 15 digits as
+        LibreOffice does).
+
+    Raises
+    ------
+    EngineUnavailable
+        Gnumeric is not installed.
+    GnumericError
+        A recalculation failed or timed out.
+    """
+    items = _as_path_list(paths)
+    if not items:
+        return {}
+    with tempfile.TemporaryDirectory(prefix="evbook-gnumeric-out-") as tmp:
+        if outdir is None and len({Path(p).stem for p in items}) != len(items):
+            copies = [gnumeric_recalc_files([p], Path(tmp) / str(i), timeout)[0] for i, p in enumerate(items)]
+        else:
+            copies = gnumeric_recalc_files(items, Path(outdir) if outdir is not None else Path(tmp), timeout)
+        return {p: _read_values(copy, formula_cells(p)) for p, copy in zip(items, copies, strict=True)}
 
 
 # --------------------------------------------------------------------------
