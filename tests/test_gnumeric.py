@@ -111,14 +111,21 @@ def test_a_motor_table_edit_turns_both_staleness_flags_true_in_gnumeric(gnumeric
     assert "problem" not in result.output, result.output
 
 
-def test_check_and_diff_of_a_gnumeric_save_print_nothing_on_stderr(gnumeric_saves, template_books):
-    """In real processes: no Python warning (openpyxl's about the missing default style) reaches the user."""
-    book = gnumeric_saves["template-f150"]
-    for args in (["check", book], ["diff", template_books["f150"], book]):
+def test_commands_on_a_gnumeric_save_print_only_evbooks_lines(gnumeric_saves, template_books, tmp_path):
+    """In real processes: no Python warning (openpyxl's about the missing default style) reaches the user;
+    check and diff print nothing on stderr, export and build --from only evbook's own lines."""
+    book = gnumeric_saves["template-bolt_ev"]            # the smallest template
+    for args in (["check", book], ["diff", template_books["bolt_ev"], book],
+                 ["export", book, "-o", tmp_path / "bolt_ev.yaml"],
+                 ["build", "--from", book, "-o", tmp_path / "rebuilt.xlsx"]):
         proc = subprocess.run([sys.executable, "-m", "evbook.cli", *map(str, args)], capture_output=True,
                               text=True, timeout=120)
         assert proc.returncode == 0, proc.stdout + proc.stderr
-        assert proc.stderr == "", proc.stderr
+        if args[0] in ("check", "diff"):
+            assert proc.stderr == "", proc.stderr
+        else:
+            assert all(line.startswith("evbook: ") for line in proc.stderr.splitlines()), proc.stderr
+            assert "Warning" not in proc.stderr, proc.stderr
 
 
 def test_check_with_the_gnumeric_engine(template_books):
