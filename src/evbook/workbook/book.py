@@ -163,7 +163,9 @@ class Book:
         """Write a formula with its Python-computed cached value.
 
         ``guard``: what the cell shows instead of an error value (``IFERROR``), e.g. after a cleared input
-        or an efficiency of 0 typed in Excel; ``None`` writes the formula as it is.
+        or an efficiency of 0 typed in Excel; ``None`` writes the formula as it is. A formula over ranges
+        follows :mod:`evbook.workbook.array_rule` (no function inside SUMPRODUCT...), so that Excel,
+        LibreOffice and Gnumeric give it the same meaning; ``tests/test_formula_shapes.py`` checks every one.
         """
         if guard is not None and formula.startswith("="):
             formula = f"=IFERROR({formula[1:]},{guard})"

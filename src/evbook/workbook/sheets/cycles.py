@@ -60,7 +60,8 @@ def write_cycles(w, res: CycleResults):
     ws.set_column(4 + n_cyc, 4 + n_cyc, 60)
     ws.write_string(3, 0, "Drive cycles (beyond the paper): eq. 4/17 force balance integrated exactly over each "
                     "piecewise-linear speed trace; live formulas over the input names (SUMPRODUCT over the trace "
-                    "columns at the right). Purple cells are Python-computed at build time.", b.f_name)
+                    "columns at the right; the peak power is the MAX of the live column of each step's peak power "
+                    "beside them). Purple cells are Python-computed at build time.", b.f_name)
     L = CYCLES
     ws.write_string(L.stale_row, 0, "Trace-following results stale (inputs edited since the build)?", b.f_subtitle)
     stale_row = L.stale_row
