@@ -9,11 +9,25 @@ from evbook.verify.engines import defined_names, formula_cells
 from evbook.workbook.array_rule import array_shape_problems, multi_cell_names
 
 
+def _array_cells(path) -> set:
+    """{(sheet, "A1")} of the array formulas of a workbook (openpyxl gives them as ArrayFormula objects)."""
+    import openpyxl
+    from openpyxl.worksheet.formula import ArrayFormula
+
+    wb = openpyxl.load_workbook(path, read_only=True)
+    try:
+        return {(ws.title, c.coordinate) for ws in wb.worksheets for row in ws.iter_rows() for c in row
+                if isinstance(getattr(c, "value", None), ArrayFormula)}
+    finally:
+        wb.close()
+
+
 def _problems(path):
     ranges = multi_cell_names({n: ref for n, (_, ref) in defined_names(path).items()})
+    arrays = _array_cells(path)
     out = []
     for (sheet, addr), text in formula_cells(path).items():
-        problems = array_shape_problems(text, ranges)
+        problems = array_shape_problems(text, ranges, array=(sheet, addr) in arrays)
         if problems:
             out.append(f"{sheet}!{addr}: {'; '.join(dict.fromkeys(problems))}: {text[:140]}")
     return out
@@ -36,7 +50,7 @@ def test_every_formula_of_the_templates_and_test_vehicles_follows_the_array_rule
     ("=MAX(a*2)", {"A"}, "range a in MAX"),
     ("=a+1", {"A"}, "range a outside any function"),
     ("=SUM(A1:A3*2)", set(), "range A1:A3 in SUM"),
-    ("{=MAX(A1:A3)}", set(), "an array formula"),
+    ("=MAX(p*2,q)/1000", {"P", "Q"}, "range p in MAX"),      # the peak power's shape, not as an array formula
 ])
 def test_the_rule_names_each_forbidden_shape(formula, ranges, words):
     problems = array_shape_problems(formula, ranges)
@@ -51,3 +65,17 @@ def test_the_rule_names_each_forbidden_shape(formula, ranges, words):
 ])
 def test_the_rule_accepts_the_portable_shapes(formula):
     assert array_shape_problems(formula, {"T0", "T1", "V0", "V1", "A", "B", "P"}) == []
+
+
+def test_an_array_formula_may_evaluate_any_array_expression():
+    assert array_shape_problems("=MAX(p*2,q)/1000", {"P", "Q"}, array=True) == []
+
+
+def test_the_cycle_peak_power_is_an_array_formula(template_books):
+    from evbook.verify.engines import defined_names as names_of
+
+    book = template_books["f150"]
+    arrays = _array_cells(book)
+    names = names_of(book)
+    for cycle in ("udds", "hwfet", "us06", "wltc_3b"):
+        assert names[f"cycle_{cycle}_peak_power"] in arrays, cycle

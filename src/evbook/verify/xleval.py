@@ -25,9 +25,9 @@ associative; ``%``; ``* /``; ``+ -``; ``&``; comparisons), Excel's coercions
 case-insensitive, values equal to about 15 significant digits compare equal
 as in LibreOffice and Excel), error values and their propagation, array
 arithmetic over ranges (inside SUMPRODUCT and the like), workbook-level
-defined names, and these functions: ABS, AND, ATAN, COS, COUNT, EXP, IF,
-IFERROR, INT, ISNUMBER, ISTEXT, ISERROR, LN, MAX, MIN, MOD, N, NOT, OR, PI,
-ROUND, ROWS, SIN, SQRT, SUM, SUMPRODUCT, TAN, TEXT (formats ``0``, ``0.0``..., ``#,##0``,
+defined names, and these functions: ABS, AND, ATAN, COS, EXP, IF, IFERROR,
+INT, ISNUMBER, ISTEXT, ISERROR, LN, MAX, MIN, MOD, N, NOT, OR, PI, ROUND,
+SIN, SQRT, SUM, SUMPRODUCT, TAN, TEXT (formats ``0``, ``0.0``..., ``#,##0``,
 ``#,##0.0``..., with ``%``). Anything else raises :class:`Unsupported`; the
 caller then uses another engine. Circular references raise it too.
 """
@@ -410,28 +410,6 @@ def _min(args):
     return nums if isinstance(nums, EngineError) else (min(nums) if nums else 0.0)
 
 
-def _count(args):
-    """COUNT: the numbers among the arguments (a range's text, booleans, blanks and errors are not counted; a
-    direct argument counts if it is a number, a boolean or numeric text, as in Excel)."""
-    n = 0
-    for a in args:
-        if isinstance(a, Arr):
-            if a.num is not None:
-                n += a.num.size
-            else:
-                n += sum(isinstance(v, float) and not isinstance(v, bool) for v in a.flat())
-        elif a is not None and not isinstance(a, EngineError) and not isinstance(_num(a), EngineError):
-            n += 1
-    return float(n)
-
-
-def _rows(args):
-    (a,) = _exactly(args, 1)
-    if isinstance(a, EngineError):
-        return a
-    return float(a.shape[0]) if isinstance(a, Arr) else 1.0
-
-
 def _sum(args):
     nums = _numbers(args)
     return nums if isinstance(nums, EngineError) else _finite(math.fsum(nums))
@@ -588,8 +566,6 @@ _FUNCTIONS: dict[str, Callable[[list], Any]] = {
     "MAX": _max,
     "MIN": _min,
     "SUM": _sum,
-    "COUNT": _count,
-    "ROWS": _rows,
     "AND": lambda args: _logical(args, all),
     "OR": lambda args: _logical(args, any),
     "NOT": _not,

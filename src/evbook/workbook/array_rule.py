@@ -10,14 +10,18 @@ SUMPRODUCT), and the results differ without any error. So a formula evbook write
 1. as an argument of SUMPRODUCT, in an expression of operators only (``+ - * / ^``, comparisons, unary minus,
    parentheses) over ranges, names and numbers: all three applications evaluate the operators element by
    element there; **no function call anywhere inside SUMPRODUCT's arguments** (write ``|x|`` as
-   ``x*((x>0)-(x<0))``, the sum of ``|x|`` as ``SUMPRODUCT(x,(x>0)-(x<0))``), or
+   ``x*((x>0)-(x<0))``, the sum of ``|x|`` as ``SUMPRODUCT(x,(x>0)-(x<0))``: :func:`abs_sum`), or
 2. as a whole argument, on its own, of a function that takes a range as such (:data:`RANGE_FUNCTIONS`:
-   ``SUM``, ``MAX``, ``OR``, ``INDEX``, ``MATCH`` ...); a maximum over an expression is a helper column of
-   single-cell formulas and ``MAX`` of that column.
+   ``SUM``, ``MAX``, ``OR``, ``INDEX``, ``MATCH`` ...), or
+3. anywhere in a one-cell **array formula** (``{=MAX(v*F(v))}``, written with
+   :meth:`evbook.workbook.book.Book.array_formula`): Excel (every version), LibreOffice and Gnumeric evaluate an
+   array formula over the whole arrays, and keep it an array formula when they save (``t="array"``; tested with
+   LibreOffice 7.4 and Gnumeric 1.12.55). This is the form for a maximum over an array expression (a cycle's
+   peak power): a helper column of one formula per step would be thousands of cells, and ``SUMPRODUCT(MAX(...))``
+   is the implicit intersection of rule 1.
 
-No array formulas (``{=...}``) either: nothing needs them. Comparisons of a range with a number inside
-SUMPRODUCT give booleans that the operators turn into 1 and 0 in all three applications (a boolean on its own
-is never summed: ``SUM`` over booleans differs between them).
+Comparisons of a range with a number inside SUMPRODUCT give booleans that the operators turn into 1 and 0 in
+all three applications (a boolean on its own is never summed: ``SUM`` over booleans differs between them).
 
 :func:`array_shape_problems` tells where a formula breaks the rule; ``tests/test_formula_shapes.py`` applies it
 to every formula of the built templates and test vehicles.
@@ -48,7 +52,7 @@ def _is_range(token_value: str, ranges: set[str]) -> bool:
     return bool(_AREA.match(token_value)) or token_value.upper() in ranges
 
 
-def array_shape_problems(formula: str, ranges: set[str] = frozenset()) -> list[str]:
+def array_shape_problems(formula: str, ranges: set[str] = frozenset(), array: bool = False) -> list[str]:
     """Where ``formula`` depends on an application's array semantics (the module's rule), in words.
 
     Parameters
@@ -57,6 +61,8 @@ def array_shape_problems(formula: str, ranges: set[str] = frozenset()) -> list[s
         A formula as written, starting with ``=``.
     ranges : set of str
         The defined names (upper case) that refer to several cells (:func:`multi_cell_names`).
+    array : bool, default False
+        The formula is a one-cell array formula (rule 3: every shape is evaluated over the arrays).
 
     Returns
     -------
@@ -65,8 +71,8 @@ def array_shape_problems(formula: str, ranges: set[str] = frozenset()) -> list[s
     """
     from openpyxl.formula.tokenizer import Token, Tokenizer
 
-    if formula.startswith("{"):
-        return ["an array formula"]
+    if array:
+        return []
     toks = [t for t in Tokenizer(formula).items if t.type != Token.WSPACE]
     out = []
     stack: list[str] = []            # open groups: a function's name, or "(" for a parenthesis

@@ -164,8 +164,9 @@ class Book:
 
         ``guard``: what the cell shows instead of an error value (``IFERROR``), e.g. after a cleared input
         or an efficiency of 0 typed in Excel; ``None`` writes the formula as it is. A formula over ranges
-        follows :mod:`evbook.workbook.array_rule` (no function inside SUMPRODUCT...), so that Excel,
-        LibreOffice and Gnumeric give it the same meaning; ``tests/test_formula_shapes.py`` checks every one.
+        follows :mod:`evbook.workbook.array_rule` (no function inside SUMPRODUCT...; an array expression elsewhere
+        only in :meth:`array_formula`), so that Excel, LibreOffice and Gnumeric give it the same meaning;
+        ``tests/test_formula_shapes.py`` checks every one.
         """
         if guard is not None and formula.startswith("="):
             formula = f"=IFERROR({formula[1:]},{guard})"
@@ -177,6 +178,21 @@ class Book:
         if problem:
             raise WorkbookError(f"{ws.name}!{xl_rowcol_to_cell(row, col)}: {problem}")
         ws.write_formula(row, col, formula, fmt, value)
+
+    def array_formula(self, ws, row, col, formula: str, value, fmt=None, guard: str | None = NA_TEXT):
+        """Write a one-cell array formula (``{=...}``) with its cached value: evaluated over whole arrays by
+        Excel, LibreOffice and Gnumeric alike (:mod:`evbook.workbook.array_rule`), e.g. a maximum over an array
+        expression. ``guard`` as in :meth:`formula`."""
+        if guard is not None and formula.startswith("="):
+            formula = f"=IFERROR({formula[1:]},{guard})"
+        if isinstance(value, float) and not math.isfinite(value):
+            raise WorkbookError(f"non-finite value for {ws.name}!{xl_rowcol_to_cell(row, col)}: {formula}")
+        if hasattr(value, "item"):          # numpy scalar
+            value = value.item()
+        problem = formula_problem(formula)
+        if problem:
+            raise WorkbookError(f"{ws.name}!{xl_rowcol_to_cell(row, col)}: {problem}")
+        ws.write_single_array_formula(row, col, "{" + formula + "}", fmt, value)
 
     def colour_status(self, ws, r0, c0, r1=None, c1=None, good=('"PASS"',), bad=('"FAIL"', '"STALE"')):
         """Green for the ``good`` values, red for the ``bad`` ones (conditional formats)."""

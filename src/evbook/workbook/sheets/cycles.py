@@ -2,10 +2,11 @@
 
 The traces are data columns (time [s], speed [m/s]); every per-cycle result
 is a live formula over the named inputs: SUMPRODUCT over the trace columns
-(a handful of formulas per cycle, so that ``evbook check`` stays fast), except
-the peak power, the MAX of a filled-down column of each step's peak power
-(a maximum over an array expression has no form that Excel, LibreOffice and
-Gnumeric evaluate alike: :mod:`evbook.workbook.array_rule`). The sum of
+(a handful of formulas per cycle, so that ``evbook check`` stays fast; a
+filled-down power column would be thousands of formula cells), and the peak
+power, a one-cell array formula ``{=MAX(...)}``: a maximum over an array
+expression that Excel, LibreOffice and Gnumeric all evaluate over the arrays
+only as an array formula (:mod:`evbook.workbook.array_rule`). The sum of
 |step energy| is ``SUMPRODUCT(E_i,(E_i>0)-(E_i<0))``, not ``ABS`` inside
 SUMPRODUCT, for the same reason. The formulas
 are the exact step integrals of :mod:`evbook.physics.cycles` (paper eqs. 4
@@ -29,7 +30,6 @@ from ...model.equations import speed_part_formulas
 from ...physics.coastdown import uses_measured_road_load
 from ...physics import cycles as cy
 from ..array_rule import abs_sum, table_changed_formula
-from ..book import NA_TEXT
 from ..layout import CYCLES, SHEET_CYCLES
 from ..numformat import number_format
 
@@ -60,8 +60,8 @@ def write_cycles(w, res: CycleResults):
     ws.set_column(4 + n_cyc, 4 + n_cyc, 60)
     ws.write_string(3, 0, "Drive cycles (beyond the paper): eq. 4/17 force balance integrated exactly over each "
                     "piecewise-linear speed trace; live formulas over the input names (SUMPRODUCT over the trace "
-                    "columns at the right; the peak power is the MAX of the live column of each step's peak power "
-                    "beside them). Purple cells are Python-computed at build time.", b.f_name)
+                    "columns at the right; the peak power is an array formula, {=MAX(...)}). Purple cells are "
+                    "Python-computed at build time.", b.f_name)
     L = CYCLES
     ws.write_string(L.stale_row, 0, "Trace-following results stale (inputs edited since the build)?", b.f_subtitle)
     stale_row = L.stale_row
@@ -83,8 +83,7 @@ def write_cycles(w, res: CycleResults):
         col = data_col0 + 4 * k
         name = c.name
         ws.write_string(data_row0 - 1, col, f"{name}: {c.label or c.source}", b.f_subtitle)
-        for j, h in enumerate(["time [s]", "speed [m/s]", "tractive power [kW] (Python)",
-                               "peak power of the step [kW] (live)"]):
+        for j, h in enumerate(["time [s]", "speed [m/s]", "tractive power [kW] (Python)"]):
             ws.write_string(data_row0, col + j, h, b.f_header)
         first, last = data_row0 + 1, data_row0 + c.points
         ws.write_column(first, col, [float(x) for x in c.time], b.f_input)
@@ -92,21 +91,7 @@ def write_cycles(w, res: CycleResults):
         ws.write_number(first, col + 2, 0.0, b.f_python)
         ws.write_column(first + 1, col + 2, [float(x) / 1000 for x in r.step_power], b.f_python)
         ws.set_column(col, col + 1, 11)
-        ws.set_column(col + 2, col + 3, 13)
-        # each step's peak tractive power: P = v F(v, a) is convex in v within a step, so the larger of its
-        # values at the two ends (eqs. 4, 17); live, one formula filled down (no MAX over an array expression)
-        p0, p1 = cy.endpoint_tractive_power(c.time, c.speed, veh.inertial_mass, veh.road_load_a, veh.road_load_b,
-                                            veh.road_load_c)
-        step_peak = np.maximum(p0, p1) / 1000
-        for i in range(c.points - 1):
-            t_0, t_1 = (xl_rowcol_to_cell(first + i + j, col) for j in (0, 1))
-            v_0, v_1 = (xl_rowcol_to_cell(first + i + j, col + 1) for j in (0, 1))
-            acc = f"({v_1}-{v_0})/({t_1}-{t_0})"
-            force = "(cycle_inertial_mass*{a}+cycle_road_load_a+cycle_road_load_b*{v}+cycle_road_load_c*{v}^2)"
-            b.formula(ws, first + 1 + i, col + 3,
-                      f"=MAX({v_0}*{force.format(a=acc, v=v_0)},{v_1}*{force.format(a=acc, v=v_1)})/1000",
-                      float(step_peak[i]), b.f_formula_gen)
-        b.define(f"cycle_{name}_step_peak_power", SHEET_CYCLES, first + 1, col + 3, last, unit="kW")
+        ws.set_column(col + 2, col + 2, 13)
         b.define(f"cycle_{name}_t0", SHEET_CYCLES, first, col, last - 1, unit="s")
         b.define(f"cycle_{name}_t1", SHEET_CYCLES, first + 1, col, last, unit="s")
         b.define(f"cycle_{name}_v0", SHEET_CYCLES, first, col + 1, last - 1, unit="m/s")
@@ -222,8 +207,8 @@ def write_cycles(w, res: CycleResults):
              "range", f"=battery_specific_energy*battery_mass/3600/{p}consumption", res_.range / 1000, "km"),
             ("Range (US units)", "", "", "range_mi", f"={p}range/{KM_PER_MI!r}", res_.range / 1000 / KM_PER_MI, "mi"),
             ("Peak tractive power", "max P", "max of v F at both ends of every step (P convex in v: exact)",
-             "peak_power", f'=IF(COUNT({p}step_peak_power)<ROWS({p}step_peak_power),{NA_TEXT},'
-             f'MAX({p}step_peak_power))', res_.peak_power / 1000, "kW"),
+             "peak_power", f"{{=MAX({v0}*{force_at.format(a=acc, v=v0)},{v1}*{force_at.format(a=acc, v=v1)})/1000}}",
+             res_.peak_power / 1000, "kW"),
             ("RMS motor torque (continuous rating)", "T_rms",
              "(r/G) sqrt(sum h F_m^2 / T), F mid-step; braking x regen_fraction", "rms_torque",
              f"=vehicle_wheel_radius/drivetrain_gear_ratio*SQRT(SUMPRODUCT({t1}-{t0},{fm}^2*(1+"
@@ -241,7 +226,9 @@ def write_cycles(w, res: CycleResults):
         for k, r in enumerate(res.rows):
             _, _, _, _, formula, value, _ = per_cycle[k][i]
             name = f"cycle_{r.cycle.name}_{suffix}"
-            b.formula(ws, row, 3 + k, formula, float(value), _num(b, unit, value, bold=suffix in OUTPUT_UNITS))
+            write = b.array_formula if formula.startswith("{") else b.formula      # {=...}: an array formula
+            write(ws, row, 3 + k, formula.lstrip("{").rstrip("}"), float(value),
+                  _num(b, unit, value, bold=suffix in OUTPUT_UNITS))
             b.define(name, SHEET_CYCLES, row, 3 + k, unit=unit)
         ws.write_string(row, unit_col, unit, b.f_text)
         ws.write_string(row, note_col, f"cycle_<id>_{suffix}" + ("  (output name)" if suffix in OUTPUT_UNITS
