@@ -21,8 +21,10 @@ unreadable file. A workbook saved unchanged by LibreOffice or Excel checks
 clean: their rewrites of formula text (15-digit constants, ``FALSE()``,
 ``_xlfn.``, ``$``...) do not change the meaning.
 
-Engines: ``libreoffice`` (headless, run in parallel with the Python model;
-the default when installed, ``auto``) or ``formulas`` (pure Python, slower).
+Engines: ``xleval`` (``auto``, evbook's own evaluator), ``libreoffice``
+(headless, run in parallel with the Python model), ``gnumeric``
+(``ssconvert --recalc``, in parallel too) or ``formulas`` (pure Python,
+slower).
 """
 
 from __future__ import annotations
@@ -36,6 +38,7 @@ from pathlib import Path
 from ..errors import EvbookError, InputError
 from ..io.loader import from_data
 from ..io.typed_inputs import cells_by_key, differences
+from ..io.xlsx_open import load_workbook
 from ..model.pipeline import compute_models
 from ..workbook.build_record import read_record
 from ..workbook.formula_meaning import difference, formula_tokens
@@ -44,7 +47,7 @@ from ..workbook.readback import name_area, name_ref, open_workbook, read_raw
 from ..workbook.writer import render
 from . import engines, xleval
 
-ENGINES = ("auto", "xleval", "libreoffice", "formulas")
+ENGINES = ("auto", "xleval", "libreoffice", "gnumeric", "formulas")
 
 #: Python-computed results named first among the examples of stale cells.
 _HEADLINE = ("zero_to_sixty_time", "peak_battery_power", "peak_motor_power", "traction_limited_share",
@@ -148,7 +151,6 @@ class _Cells:
 def _read_cells(path, wb) -> _Cells:
     """Formulas and names of `wb` and every cached value of `path`: from `wb` itself when it is a
     :class:`~evbook.workbook.readback.Snapshot` read in one pass, else from one more ``data_only`` load."""
-    import openpyxl
     from openpyxl.cell.read_only import EmptyCell
 
     formulas = engines._formula_cells_of(wb) if wb is not None else {}
@@ -164,7 +166,7 @@ def _read_cells(path, wb) -> _Cells:
                 values[(title, coord)] = (engines.EngineError(str(value)) if kind == "e"
                                           else engines._plain(value, wb.epoch))
         return _Cells(formulas, values, names)
-    ro = openpyxl.load_workbook(str(path), data_only=True, read_only=True)
+    ro = load_workbook(str(path), data_only=True, read_only=True)
     try:
         for ws in ro.worksheets:
             for row in ws.iter_rows():
@@ -324,8 +326,30 @@ def _libreoffice_values(path: Path) -> dict:
         return _read_cells(copy, None).values
 
 
+def _gnumeric_values(path: Path) -> dict:
+    """Gnumeric's recalculated values of every cell (``ssconvert --recalc``; read back once, read only)."""
+    with tempfile.TemporaryDirectory(prefix="evbook-check-gnumeric-") as tmp:
+        copy, = engines.gnumeric_recalc_files([path], tmp)
+        return _read_cells(copy, None).values
+
+
 def _start_engine(engine: str, path: Path):
-    """Start the recalculation; returns a callable giving ``{cell: value}`` (LibreOffice runs meanwhile)."""
+    """Start the recalculation; returns a callable giving ``{cell: value}`` (LibreOffice or Gnumeric runs
+    meanwhile)."""
+    if engine == "gnumeric":
+        pool = ThreadPoolExecutor(max_workers=1)
+        future = pool.submit(_gnumeric_values, path)
+
+        def result():
+            try:
+                return future.result()
+            except engines.EngineUnavailable as exc:
+                raise EvbookError(f"--engine gnumeric: {exc}") from None
+            except engines.GnumericError as exc:
+                raise EvbookError(f"Gnumeric could not recalculate {path}: {str(exc).splitlines()[0]}") from None
+            finally:
+                pool.shutdown(wait=False)
+        return result
     if engine == "libreoffice":
         pool = ThreadPoolExecutor(max_workers=1)
         future = pool.submit(_libreoffice_values, path)

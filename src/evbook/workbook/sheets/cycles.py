@@ -3,7 +3,12 @@
 The traces are data columns (time [s], speed [m/s]); every per-cycle result
 is a live formula over the named inputs: SUMPRODUCT over the trace columns
 (a handful of formulas per cycle, so that ``evbook check`` stays fast; a
-filled-down power column would be thousands of formula cells). The formulas
+filled-down power column would be thousands of formula cells), and the peak
+power, a one-cell array formula ``{=MAX(...)}``: a maximum over an array
+expression that Excel, LibreOffice and Gnumeric all evaluate over the arrays
+only as an array formula (:mod:`evbook.workbook.array_rule`). The sum of
+|step energy| is ``SUMPRODUCT(E_i,(E_i>0)-(E_i<0))``, not ``ABS`` inside
+SUMPRODUCT, for the same reason. The formulas
 are the exact step integrals of :mod:`evbook.physics.cycles` (paper eqs. 4
 and 17 integrated over a piecewise-linear trace), and their cached values
 come from :mod:`evbook.model.cycles`. Whether the vehicle can follow each
@@ -24,6 +29,7 @@ from ...model.cycles import FOLLOWING_INPUTS, OUTPUT_UNITS, CycleResults
 from ...model.equations import speed_part_formulas
 from ...physics.coastdown import uses_measured_road_load
 from ...physics import cycles as cy
+from ..array_rule import abs_sum, table_changed_formula
 from ..layout import CYCLES, SHEET_CYCLES
 from ..numformat import number_format
 
@@ -54,7 +60,8 @@ def write_cycles(w, res: CycleResults):
     ws.set_column(4 + n_cyc, 4 + n_cyc, 60)
     ws.write_string(3, 0, "Drive cycles (beyond the paper): eq. 4/17 force balance integrated exactly over each "
                     "piecewise-linear speed trace; live formulas over the input names (SUMPRODUCT over the trace "
-                    "columns at the right). Purple cells are Python-computed at build time.", b.f_name)
+                    "columns at the right; the peak power is an array formula, {=MAX(...)}). Purple cells are "
+                    "Python-computed at build time.", b.f_name)
     L = CYCLES
     ws.write_string(L.stale_row, 0, "Trace-following results stale (inputs edited since the build)?", b.f_subtitle)
     stale_row = L.stale_row
@@ -182,7 +189,7 @@ def write_cycles(w, res: CycleResults):
              f"+cycle_road_load_a*{p}distance*1000+cycle_road_load_b*{p}int_v2+cycle_road_load_c*{p}int_v3)/3600000",
              r.net / kwh, "kWh"),
             ("Sum of |step energy|", "sum |E_i|", "E_i = int F v dt over step i (eqs. 4, 17)", "wheel_energy_abs",
-             f"=SUMPRODUCT(ABS({step_e}))/3600000", r.absolute / kwh, "kWh"),
+             f"={abs_sum(step_e)}/3600000", r.absolute / kwh, "kWh"),
             ("Positive wheel energy (traction)", "E+", "(E + sum|E_i|)/2 = sum max(E_i, 0)", "wheel_energy_positive",
              f"=({p}wheel_energy_net+{p}wheel_energy_abs)/2", res_.wheel_energy_positive / kwh, "kWh"),
             ("Negative wheel energy (braking)", "E-", "(E - sum|E_i|)/2 = sum min(E_i, 0) <= 0",
@@ -200,8 +207,8 @@ def write_cycles(w, res: CycleResults):
              "range", f"=battery_specific_energy*battery_mass/3600/{p}consumption", res_.range / 1000, "km"),
             ("Range (US units)", "", "", "range_mi", f"={p}range/{KM_PER_MI!r}", res_.range / 1000 / KM_PER_MI, "mi"),
             ("Peak tractive power", "max P", "max of v F at both ends of every step (P convex in v: exact)",
-             "peak_power", f"=SUMPRODUCT(MAX({v0}*{force_at.format(a=acc, v=v0)},{v1}*"
-             f"{force_at.format(a=acc, v=v1)}))/1000", res_.peak_power / 1000, "kW"),
+             "peak_power", f"{{=MAX({v0}*{force_at.format(a=acc, v=v0)},{v1}*{force_at.format(a=acc, v=v1)})/1000}}",
+             res_.peak_power / 1000, "kW"),
             ("RMS motor torque (continuous rating)", "T_rms",
              "(r/G) sqrt(sum h F_m^2 / T), F mid-step; braking x regen_fraction", "rms_torque",
              f"=vehicle_wheel_radius/drivetrain_gear_ratio*SQRT(SUMPRODUCT({t1}-{t0},{fm}^2*(1+"
@@ -219,7 +226,9 @@ def write_cycles(w, res: CycleResults):
         for k, r in enumerate(res.rows):
             _, _, _, _, formula, value, _ = per_cycle[k][i]
             name = f"cycle_{r.cycle.name}_{suffix}"
-            b.formula(ws, row, 3 + k, formula, float(value), _num(b, unit, value, bold=suffix in OUTPUT_UNITS))
+            write = b.array_formula if formula.startswith("{") else b.formula      # {=...}: an array formula
+            write(ws, row, 3 + k, formula.lstrip("{").rstrip("}"), float(value),
+                  _num(b, unit, value, bold=suffix in OUTPUT_UNITS))
             b.define(name, SHEET_CYCLES, row, 3 + k, unit=unit)
         ws.write_string(row, unit_col, unit, b.f_text)
         ws.write_string(row, note_col, f"cycle_<id>_{suffix}" + ("  (output name)" if suffix in OUTPUT_UNITS
@@ -426,8 +435,7 @@ def _computed_with(w, row, stale_row, has_motor):
             for i, v in enumerate(values):
                 ws.write_number(first + i, col0, float(v), b.f_python)
             ref = f"{xl_rowcol_to_cell(first, col0)}:{xl_rowcol_to_cell(first + n - 1, col0)}"
-            b.formula(ws, row, 4, f"=SUMPRODUCT(ABS({name}-{ref}))>1E-12*SUMPRODUCT(ABS({ref}))", False,
-                      b.f_formula_gen)
+            b.formula(ws, row, 4, table_changed_formula(name, ref), False, b.f_formula_gen)
             row += 1
     last = row - 1
     ws.conditional_format(first, 4, last, 4, {"type": "cell", "criteria": "==", "value": "TRUE", "format": b.f_bad})
