@@ -12,6 +12,7 @@ from __future__ import annotations
 import copy
 import itertools
 
+import numpy as np
 import pytest
 import yaml
 
@@ -82,3 +83,49 @@ def test_every_powertrain_has_the_paper_vehicles_outputs(matrix):
 def test_no_old_powertrain_names(matrix):
     for names in matrix.values():
         assert not {"powertrain_top_speed", "powertrain_gear_ratio_max"} & names
+
+
+def test_a_table_and_a_datasheet_motor_of_the_same_curve_give_the_same_results():
+    """The two motor forms are one curve object to the model: where they describe the same torque the
+    results are the same to 1e-9. A datasheet's hyperbola T = P/omega cannot be a table's straight rows, so
+    the battery here caps both motors below their curves at every speed above 1,000 rpm, where the table
+    (rows at 0, 1000 and 3500 rpm and the datasheet's kinks) and the hyperbola differ; below it both are
+    the flat 350 N*m. Every forward output (the run, its trace, the Fig. 9 sweep, the top speed, the
+    grades, the drive cycles) must then agree."""
+    import math
+
+    from evbook.model.acceleration import powertrain_of
+    from evbook.physics import derive, powertrain as pt
+    from evbook.physics.powertrain_run import zero_to_sixty
+
+    rpm = math.pi / 30
+    data = template_data()
+    data["battery"]["max_power"] = "35 kW"        # 350 N*m at 1000 rpm is 36.7 kW: capped above ~950 rpm
+    datasheet = dict(DATASHEET, efficiency=0.9)
+    data["motor"] = datasheet
+    ds = loads(yaml.safe_dump(data, sort_keys=False), source="datasheet.yaml")
+    w_b, w_max = 128e3 / 350.0, 12000 * rpm
+    rows = [[0.0, 350.0, 0.9], [1000 * rpm, 350.0, 0.9], [w_b, 350.0, 0.9], [w_max, 128e3 / w_max, 0.9]]
+    data["motor"] = {"description": "the datasheet's kinks as rows", "speed_unit": "rad/s", "torque_unit": "N*m",
+                     "curve": rows}
+    tb = loads(yaml.safe_dump(data, sort_keys=False), source="table.yaml")
+    assert isinstance(powertrain_of(tb).rear, pt.TableMotor) and isinstance(powertrain_of(ds).rear, pt.DatasheetMotor)
+    runs = {}
+    for key, inp in (("table", tb), ("datasheet", ds)):
+        si, P = inp.si, powertrain_of(inp)
+        run, trace = zero_to_sixty(si, P)
+        st = pt.state(pt.parameters(si)[0], P, np.linspace(0.5, 40.0, 200))
+        runs[key] = (run, trace, st, pt.acceleration_runs(si, P, battery_mass=np.linspace(100, 900, 9)),
+                     derive.top_speed(si, P), derive.gradeability(si, P))
+    (r1, t1, s1, f1, v1, g1), (r2, t2, s2, f2, v2, g2) = runs["table"], runs["datasheet"]
+    assert np.all(s1["capped"][s1["motor_speed"] > 1000 * rpm])          # the cap holds where the curves differ
+    for field in ("time_to_60", "distance", "traction_limited_share", "peak_motor_torque", "peak_motor_power",
+                  "peak_battery_power", "peak_battery_current"):
+        assert getattr(r1, field) == pytest.approx(getattr(r2, field), rel=1e-9, abs=1e-12), field
+    for field in ("speed", "acceleration", "motor_torque", "tractive_force", "battery_power", "rear_normal_load"):
+        np.testing.assert_allclose(getattr(t1, field), getattr(t2, field), rtol=1e-9, atol=1e-9, err_msg=field)
+    np.testing.assert_allclose(s1["tractive_force"], s2["tractive_force"], rtol=1e-12)
+    np.testing.assert_allclose(f1.time, f2.time, rtol=1e-9)
+    assert v1.speed == pytest.approx(v2.speed, rel=1e-9) and v1.limited_by == v2.limited_by
+    assert g1.at_speed.slope == pytest.approx(g2.at_speed.slope, rel=1e-9)
+    assert g1.start.slope == pytest.approx(g2.start.slope, rel=1e-9)

@@ -95,3 +95,20 @@ def test_top_speed_limiter_and_gear_window():
     assert derive.gear_ratio_speed_limit(si, P) == pytest.approx(18000 * math.pi / 30 * 0.334 / 40.0, rel=1e-15)
     top = derive.top_speed(awd_car(), P)
     assert top.limited_by in ("road load", "motor speed limit")
+
+
+def test_gear_window_with_the_axles_own_ratios():
+    """The window is of the one ratio the driven axles share: given per axle and equal it is the drivetrain
+    ratio's window (every ratio varied together); different per axle, it does not apply and says so."""
+    P = pt.Powertrain(front=FRONT, rear=REAR)
+    base = derive.gear_ratio_window(awd_car(requirements_zero_to_sixty=4.5), P)
+    same = derive.gear_ratio_window(awd_car(requirements_zero_to_sixty=4.5, front_motor_gear_ratio=9.0,
+                                            rear_motor_gear_ratio=9.0), P)
+    assert base.feasible and same.gear_ratio_min == base.gear_ratio_min and same.gear_ratio_max == base.gear_ratio_max
+    # the window's lower edge is where the 0-60 time meets the target with every axle at that ratio
+    edge = base.gear_ratio_min
+    t = pt.acceleration_runs(awd_car(drivetrain_gear_ratio=edge), P).time
+    assert t == pytest.approx(4.5, abs=1e-3)
+    own = derive.gear_ratio_window(awd_car(requirements_zero_to_sixty=4.5, front_motor_gear_ratio=8.0,
+                                           rear_motor_gear_ratio=10.0), P)
+    assert not own.feasible and math.isnan(own.gear_ratio_min) and own.text.startswith("n/a: the front and rear")

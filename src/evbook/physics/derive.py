@@ -294,13 +294,15 @@ class _Run:
 
 
 class _Runs:
-    """Runs of one target over one design variable x (an input of ``si`` by name), cached by u = ln x.
+    """Runs of one target over one design variable x (an input of ``si`` by name, or a tuple of names that
+    all take the value), cached by u = ln x.
 
     The root finders work on u; a set of u is simulated in one vectorised call.
     """
 
     def __init__(self, si, powertrain, target, key):
-        self.si, self.powertrain, self.target, self.key = si, powertrain, target, key
+        self.si, self.powertrain, self.target = si, powertrain, target
+        self.keys = (key,) if isinstance(key, str) else tuple(key)
         self.within = target.within
         # runs slower than this count as this slow: only their side of the target matters
         self.max_time = max(2.0 * self.within, self.within + 5.0)
@@ -310,9 +312,9 @@ class _Runs:
     def runs(self, us):
         new = sorted({float(u) for u in us} - self.cache.keys())
         if new:
+            x = np.exp(np.asarray(new))
             r = pt.acceleration_runs(self.si, self.powertrain, self.target.v_from, self.target.v_to,
-                                     max_time=max(MAX_TIME, 2.0 * self.within),
-                                     **{self.key: np.exp(np.asarray(new))})
+                                     max_time=max(MAX_TIME, 2.0 * self.within), **{k: x for k in self.keys})
             for i, u in enumerate(new):
                 self.cache[u] = _Run(float(r.time[i]), int(r.status[i]), float(r.traction_limited_share[i]))
             self.count += len(new)
@@ -678,9 +680,18 @@ def gear_ratio_window(si, motor, *, xtol=XTOL, samples=GEAR_SAMPLES):
     """
     powertrain = powertrain_of(si, motor)
     target = _target(si, None)
-    runs = _Runs(si, powertrain, target, "drivetrain_gear_ratio")
-    radius = si["vehicle_wheel_radius"]
+    # the one ratio the driven axles share: the drivetrain's, and any axle's own that is given with it
+    driven = [axle for axle, m in (("front", powertrain.front), ("rear", powertrain.rear)) if m is not None]
+    own = [f"{axle}_motor_gear_ratio" for axle in driven if si.get(f"{axle}_motor_gear_ratio") is not None]
+    ratios = {si.get(f"{axle}_motor_gear_ratio") or si["drivetrain_gear_ratio"] for axle in driven}
     g_speed = gear_ratio_speed_limit(si, powertrain)
+    if len(ratios) > 1:
+        return GearRatioWindow(False, math.nan, math.nan, g_speed, "", math.nan, math.nan,
+                               "n/a: the front and rear axles have gear ratios of their own "
+                               f"({', '.join(f'{r:g}' for r in sorted(ratios))}); the window of one shared ratio "
+                               "does not apply", 0)
+    runs = _Runs(si, powertrain, target, ("drivetrain_gear_ratio", *own))
+    radius = si["vehicle_wheel_radius"]
     g_sixty = _max_motor_speed(powertrain) * radius / SIXTY_MPH * (1.0 - 1e-9)
     if g_speed <= g_sixty:
         g_top, top_words = g_speed, "motor speed at cruise"

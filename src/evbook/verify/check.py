@@ -336,31 +336,20 @@ def _gnumeric_values(path: Path) -> dict:
 def _start_engine(engine: str, path: Path):
     """Start the recalculation; returns a callable giving ``{cell: value}`` (LibreOffice or Gnumeric runs
     meanwhile)."""
-    if engine == "gnumeric":
+    programs = {"gnumeric": (_gnumeric_values, engines.GnumericError, "Gnumeric"),
+                "libreoffice": (_libreoffice_values, engines.LibreOfficeError, "LibreOffice")}
+    if engine in programs:
+        values, failure, program = programs[engine]
         pool = ThreadPoolExecutor(max_workers=1)
-        future = pool.submit(_gnumeric_values, path)
+        future = pool.submit(values, path)
 
         def result():
             try:
                 return future.result()
             except engines.EngineUnavailable as exc:
-                raise EvbookError(f"--engine gnumeric: {exc}") from None
-            except engines.GnumericError as exc:
-                raise EvbookError(f"Gnumeric could not recalculate {path}: {str(exc).splitlines()[0]}") from None
-            finally:
-                pool.shutdown(wait=False)
-        return result
-    if engine == "libreoffice":
-        pool = ThreadPoolExecutor(max_workers=1)
-        future = pool.submit(_libreoffice_values, path)
-
-        def result():
-            try:
-                return future.result()
-            except engines.EngineUnavailable as exc:
-                raise EvbookError(f"--engine libreoffice: {exc}") from None
-            except engines.LibreOfficeError as exc:
-                raise EvbookError(f"LibreOffice could not recalculate {path}: {str(exc).splitlines()[0]}") from None
+                raise EvbookError(f"--engine {engine}: {exc}") from None
+            except failure as exc:
+                raise EvbookError(f"{program} could not recalculate {path}: {str(exc).splitlines()[0]}") from None
             finally:
                 pool.shutdown(wait=False)
         return result

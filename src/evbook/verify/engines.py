@@ -178,15 +178,15 @@ class EngineUnavailable(Exception):
     """The requested engine (LibreOffice's ``soffice``) is not installed."""
 
 
-class LibreOfficeError(RuntimeError):
-    """``soffice`` ran but did not produce the converted workbook(s).
+class _ProgramError(RuntimeError):
+    """A spreadsheet program ran but did not produce the recalculated workbook(s).
 
     Parameters
     ----------
     message : str
         What went wrong.
     stdout, stderr : str, optional
-        What ``soffice`` printed.
+        What the program printed.
     """
 
     def __init__(self, message, stdout="", stderr=""):
@@ -194,6 +194,10 @@ class LibreOfficeError(RuntimeError):
         self.stderr = stderr
         detail = "\n".join(s.strip() for s in (stdout, stderr) if s and s.strip())
         super().__init__(f"{message}\n{detail}" if detail else message)
+
+
+class LibreOfficeError(_ProgramError):
+    """``soffice`` ran but did not produce the converted workbook(s) (see :class:`_ProgramError`)."""
 
 
 class UnsupportedWorkbook(ValueError):
@@ -624,23 +628,28 @@ def find_soffice() -> str:
     EngineUnavailable
         LibreOffice is not installed.
     """
-    env = os.environ.get("EVBOOK_SOFFICE")
+    return _find_program("EVBOOK_SOFFICE", ("soffice", "libreoffice"), _SOFFICE_PLACES,
+                         "LibreOffice is not installed (no 'soffice' on the PATH). On Debian/Ubuntu: "
+                         "apt-get install -y --no-install-recommends libreoffice-calc-nogui")
+
+
+def _find_program(env_var, names, places, missing) -> str:
+    """The program named by the environment variable ``env_var``, else the first of ``names`` on the PATH,
+    else the first executable of ``places``; EngineUnavailable(``missing``) when there is none."""
+    env = os.environ.get(env_var)
     if env:
         found = shutil.which(env)
         if found:
             return found
-        raise EngineUnavailable(f"EVBOOK_SOFFICE={env!r} is not an executable program")
-    for name in ("soffice", "libreoffice"):
+        raise EngineUnavailable(f"{env_var}={env!r} is not an executable program")
+    for name in names:
         found = shutil.which(name)
         if found:
             return found
-    for place in _SOFFICE_PLACES:
+    for place in places:
         if os.path.isfile(place) and os.access(place, os.X_OK):
             return place
-    raise EngineUnavailable(
-        "LibreOffice is not installed (no 'soffice' on the PATH). On Debian/Ubuntu: "
-        "apt-get install -y --no-install-recommends libreoffice-calc-nogui"
-    )
+    raise EngineUnavailable(missing)
 
 
 def libreoffice_available() -> bool:
@@ -661,6 +670,24 @@ def _as_path_list(paths) -> list:
     if isinstance(paths, (str, os.PathLike)):
         return [paths]
     return list(paths)
+
+
+def _copies(paths, outdir):
+    """The input workbooks, the output folder (made) and the copy of each in it, for an engine that saves
+    recalculated copies: (files, outdir, targets). FileNotFoundError for a missing input, ValueError when
+    a copy would replace its original or two inputs would have one copy."""
+    files = [Path(p).resolve() for p in _as_path_list(paths)]
+    outdir = Path(outdir).resolve()
+    for f in files:
+        if not f.is_file():
+            raise FileNotFoundError(f"no such workbook: {f}")
+        if outdir / (f.stem + ".xlsx") == f:
+            raise ValueError(f"converting {f} into {outdir} would overwrite it")
+    targets = [outdir / (f.stem + ".xlsx") for f in files]
+    if len(set(targets)) != len(targets):
+        raise ValueError("two workbooks have the same file name; convert them separately")
+    outdir.mkdir(parents=True, exist_ok=True)
+    return files, outdir, targets
 
 
 def _run_soffice(soffice, files: list[Path], outdir: Path, timeout: float) -> None:
@@ -744,17 +771,7 @@ def libreoffice_recalc_files(paths, outdir, timeout=None) -> list[Path]:
         Two inputs would have the same copy, or a copy would replace its original.
     """
     soffice = find_soffice()
-    files = [Path(p).resolve() for p in _as_path_list(paths)]
-    outdir = Path(outdir).resolve()
-    for f in files:
-        if not f.is_file():
-            raise FileNotFoundError(f"no such workbook: {f}")
-        if outdir / (f.stem + ".xlsx") == f:
-            raise ValueError(f"converting {f} into {outdir} would overwrite it")
-    targets = [outdir / (f.stem + ".xlsx") for f in files]
-    if len(set(targets)) != len(targets):
-        raise ValueError("two workbooks have the same file name; convert them separately")
-    outdir.mkdir(parents=True, exist_ok=True)
+    files, outdir, targets = _copies(paths, outdir)
     for t in targets:
         if t.exists():
             t.unlink()
@@ -799,22 +816,22 @@ def recalculate_libreoffice(paths, outdir=None, timeout=None) -> dict[Any, dict[
     LibreOfficeError
         The conversion failed or timed out.
     """
+    return _recalculate(paths, outdir, timeout, libreoffice_recalc_files, "evbook-lo-out-")
+
+
+def _recalculate(paths, outdir, timeout, recalc_files, prefix) -> dict[Any, dict[Cell, Any]]:
+    """``{path: {(sheet, "A1"): value}}`` of the formula cells of each workbook, read from the copies that
+    ``recalc_files(paths, folder, timeout)`` writes (to ``outdir``, or a temporary folder removed
+    afterwards; there, one folder per file when two have the same file name)."""
     items = _as_path_list(paths)
     if not items:
         return {}
-    with tempfile.TemporaryDirectory(prefix="evbook-lo-out-") as tmp:
-        target = Path(outdir) if outdir is not None else Path(tmp)
+    with tempfile.TemporaryDirectory(prefix=prefix) as tmp:
         if outdir is None and len({Path(p).stem for p in items}) != len(items):
-            # Same file names: give each its own folder.
-            copies = [
-                libreoffice_recalc_files([p], Path(tmp) / str(i), timeout)[0]
-                for i, p in enumerate(items)
-            ]
+            copies = [recalc_files([p], Path(tmp) / str(i), timeout)[0] for i, p in enumerate(items)]
         else:
-            copies = libreoffice_recalc_files(items, target, timeout)
-        return {
-            p: _read_values(copy, formula_cells(p)) for p, copy in zip(items, copies, strict=True)
-        }
+            copies = recalc_files(items, Path(outdir) if outdir is not None else Path(tmp), timeout)
+        return {p: _read_values(copy, formula_cells(p)) for p, copy in zip(items, copies, strict=True)}
 
 
 # --------------------------------------------------------------------------
@@ -824,22 +841,8 @@ def recalculate_libreoffice(paths, outdir=None, timeout=None) -> dict[Any, dict[
 _SSCONVERT_PLACES = ("/usr/bin/ssconvert", "/usr/local/bin/ssconvert", "/opt/homebrew/bin/ssconvert")
 
 
-class GnumericError(RuntimeError):
-    """``ssconvert`` ran but did not produce the recalculated workbook.
-
-    Parameters
-    ----------
-    message : str
-        What went wrong.
-    stdout, stderr : str, optional
-        What ``ssconvert`` printed.
-    """
-
-    def __init__(self, message, stdout="", stderr=""):
-        self.stdout = stdout
-        self.stderr = stderr
-        detail = "\n".join(s.strip() for s in (stdout, stderr) if s and s.strip())
-        super().__init__(f"{message}\n{detail}" if detail else message)
+class GnumericError(_ProgramError):
+    """``ssconvert`` ran but did not produce the recalculated workbook (see :class:`_ProgramError`)."""
 
 
 def find_ssconvert() -> str:
@@ -858,22 +861,9 @@ def find_ssconvert() -> str:
     EngineUnavailable
         Gnumeric is not installed.
     """
-    env = os.environ.get("EVBOOK_SSCONVERT")
-    if env:
-        found = shutil.which(env)
-        if found:
-            return found
-        raise EngineUnavailable(f"EVBOOK_SSCONVERT={env!r} is not an executable program")
-    found = shutil.which("ssconvert")
-    if found:
-        return found
-    for place in _SSCONVERT_PLACES:
-        if os.path.isfile(place) and os.access(place, os.X_OK):
-            return place
-    raise EngineUnavailable(
-        "Gnumeric is not installed (no 'ssconvert' on the PATH). On Debian/Ubuntu: "
-        "apt-get install -y --no-install-recommends gnumeric"
-    )
+    return _find_program("EVBOOK_SSCONVERT", ("ssconvert",), _SSCONVERT_PLACES,
+                         "Gnumeric is not installed (no 'ssconvert' on the PATH). On Debian/Ubuntu: "
+                         "apt-get install -y --no-install-recommends gnumeric")
 
 
 def gnumeric_available() -> bool:
@@ -945,17 +935,7 @@ def gnumeric_recalc_files(paths, outdir, timeout=None) -> list[Path]:
         Two inputs would have the same copy, or a copy would replace its original.
     """
     ssconvert = find_ssconvert()
-    files = [Path(p).resolve() for p in _as_path_list(paths)]
-    outdir = Path(outdir).resolve()
-    for f in files:
-        if not f.is_file():
-            raise FileNotFoundError(f"no such workbook: {f}")
-        if outdir / (f.stem + ".xlsx") == f:
-            raise ValueError(f"converting {f} into {outdir} would overwrite it")
-    targets = [outdir / (f.stem + ".xlsx") for f in files]
-    if len(set(targets)) != len(targets):
-        raise ValueError("two workbooks have the same file name; convert them separately")
-    outdir.mkdir(parents=True, exist_ok=True)
+    files, outdir, targets = _copies(paths, outdir)
     for f, t in zip(files, targets, strict=True):
         if t.exists():
             t.unlink()
@@ -991,15 +971,7 @@ def recalculate_gnumeric(paths, outdir=None, timeout=None) -> dict[Any, dict[Cel
     GnumericError
         A recalculation failed or timed out.
     """
-    items = _as_path_list(paths)
-    if not items:
-        return {}
-    with tempfile.TemporaryDirectory(prefix="evbook-gnumeric-out-") as tmp:
-        if outdir is None and len({Path(p).stem for p in items}) != len(items):
-            copies = [gnumeric_recalc_files([p], Path(tmp) / str(i), timeout)[0] for i, p in enumerate(items)]
-        else:
-            copies = gnumeric_recalc_files(items, Path(outdir) if outdir is not None else Path(tmp), timeout)
-        return {p: _read_values(copy, formula_cells(p)) for p, copy in zip(items, copies, strict=True)}
+    return _recalculate(paths, outdir, timeout, gnumeric_recalc_files, "evbook-gnumeric-out-")
 
 
 # --------------------------------------------------------------------------

@@ -168,21 +168,20 @@ class Book:
         only in :meth:`array_formula`), so that Excel, LibreOffice and Gnumeric give it the same meaning;
         ``tests/test_formula_shapes.py`` checks every one.
         """
-        if guard is not None and formula.startswith("="):
-            formula = f"=IFERROR({formula[1:]},{guard})"
-        if isinstance(value, float) and not math.isfinite(value):
-            raise WorkbookError(f"non-finite value for {ws.name}!{xl_rowcol_to_cell(row, col)}: {formula}")
-        if hasattr(value, "item"):          # numpy scalar
-            value = value.item()
-        problem = formula_problem(formula)
-        if problem:
-            raise WorkbookError(f"{ws.name}!{xl_rowcol_to_cell(row, col)}: {problem}")
+        formula, value = self._checked(ws, row, col, formula, value, guard)
         ws.write_formula(row, col, formula, fmt, value)
 
     def array_formula(self, ws, row, col, formula: str, value, fmt=None, guard: str | None = NA_TEXT):
         """Write a one-cell array formula (``{=...}``) with its cached value: evaluated over whole arrays by
         Excel, LibreOffice and Gnumeric alike (:mod:`evbook.workbook.array_rule`), e.g. a maximum over an array
         expression. ``guard`` as in :meth:`formula`."""
+        formula, value = self._checked(ws, row, col, formula, value, guard)
+        ws.write_single_array_formula(row, col, "{" + formula + "}", fmt, value)
+
+    @staticmethod
+    def _checked(ws, row, col, formula, value, guard):
+        """The formula with its guard (IFERROR) and its cached value as a Python number; WorkbookError for a
+        non-finite value or a formula against :mod:`evbook.workbook.array_rule`."""
         if guard is not None and formula.startswith("="):
             formula = f"=IFERROR({formula[1:]},{guard})"
         if isinstance(value, float) and not math.isfinite(value):
@@ -192,7 +191,7 @@ class Book:
         problem = formula_problem(formula)
         if problem:
             raise WorkbookError(f"{ws.name}!{xl_rowcol_to_cell(row, col)}: {problem}")
-        ws.write_single_array_formula(row, col, "{" + formula + "}", fmt, value)
+        return formula, value
 
     def colour_status(self, ws, r0, c0, r1=None, c1=None, good=('"PASS"',), bad=('"FAIL"', '"STALE"')):
         """Green for the ``good`` values, red for the ``bad`` ones (conditional formats)."""

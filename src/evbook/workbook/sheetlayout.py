@@ -136,8 +136,8 @@ class FitSheet(Worksheet):
         self._rewrite[(row, col)] = lambda f: Worksheet.write_number(self, row, col, number, f)
         return super().write_number(row, col, number, cell_format)
 
-    @convert_cell_args
-    def write_formula(self, row, col, formula, cell_format=None, value=0):
+    def _record_formula(self, row, col, cell_format, value):
+        """What a formula cell shows with its cached ``value``, for the widths and the number formats."""
         if isinstance(value, bool):
             shown, is_num = ("TRUE" if value else "FALSE"), True
         elif isinstance(value, (int, float)):
@@ -147,20 +147,16 @@ class FitSheet(Worksheet):
         else:
             shown, is_num = str(value), False
         self.shown[(row, col)] = (shown, cell_format, is_num)
+
+    @convert_cell_args
+    def write_formula(self, row, col, formula, cell_format=None, value=0):
+        self._record_formula(row, col, cell_format, value)
         self._rewrite[(row, col)] = lambda f: Worksheet.write_formula(self, row, col, formula, f, value)
         return super().write_formula(row, col, formula, cell_format, value)
 
     def write_single_array_formula(self, row, col, formula, cell_format=None, value=0):
         """A one-cell array formula (``{=...}``), recorded like :meth:`write_formula`."""
-        if isinstance(value, bool):
-            shown, is_num = ("TRUE" if value else "FALSE"), True
-        elif isinstance(value, (int, float)):
-            nf = getattr(cell_format, "num_format", "General") if cell_format is not None else "General"
-            shown, is_num = _num_text(value, nf), True
-            self.values[(row, col)] = float(value)
-        else:
-            shown, is_num = str(value), False
-        self.shown[(row, col)] = (shown, cell_format, is_num)
+        self._record_formula(row, col, cell_format, value)
         self._rewrite[(row, col)] = lambda f: Worksheet.write_array_formula(self, row, col, row, col, formula, f,
                                                                            value)
         return Worksheet.write_array_formula(self, row, col, row, col, formula, cell_format, value)
