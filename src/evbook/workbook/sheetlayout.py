@@ -33,6 +33,7 @@ render narrower than that, so the estimate is on the safe side in both.
 from __future__ import annotations
 
 import math
+from bisect import bisect_left
 
 from xlsxwriter.utility import xl_cell_to_rowcol, xl_pixel_width, xl_rowcol_to_cell
 from xlsxwriter.worksheet import Worksheet, convert_cell_args
@@ -247,33 +248,41 @@ class FitSheet(Worksheet):
         widths.update(fixed)
         return widths
 
-    def unit_of(self, row: int, col: int) -> str:
-        """The unit a number is shown in: the unit cell on its right, else ``[unit]`` of its column header."""
+    def unit_of(self, row: int, col: int, headers: dict | None = None) -> str:
+        """The unit a number is shown in: the unit cell on its right, else ``[unit]`` of its column header
+        (the nearest wrapped or bracketed text above it; ``headers`` from :meth:`column_headers`)."""
         right = self.shown.get((row, col + 1))
         if right is not None and not right[2] and right[0] and len(right[0]) <= 10 and " " not in right[0]:
             return right[0]
-        for r in range(row - 1, -1, -1):
-            cell = self.shown.get((r, col))
-            if cell is None or cell[2]:
+        rows, units = (headers if headers is not None else self.column_headers()).get(col, ((), ()))
+        k = bisect_left(rows, row)
+        return units[k - 1] if k else "-"
+
+    def column_headers(self) -> dict:
+        """{column: (rows, units)}: the text cells that name the unit of the numbers below them (wrapped
+        text, or text with a ``[unit]``, whose unit is that or ``-``), rows increasing. One pass over the
+        cells, so that finding every number's header costs a bisection, not a walk up its column."""
+        found: dict = {}
+        for (r, c), (text, fmt, is_num) in self.shown.items():
+            if is_num or not (getattr(fmt, "text_wrap", False) or "[" in text):
                 continue
-            text = cell[0]
-            if getattr(cell[1], "text_wrap", False) or "[" in text:
-                if "[" in text and text.rstrip().endswith("]"):
-                    return text[text.rindex("[") + 1:text.rstrip().rindex("]")].strip()
-                return "-"
-        return "-"
+            unit = text[text.rindex("[") + 1:text.rstrip().rindex("]")].strip() \
+                if "[" in text and text.rstrip().endswith("]") else "-"
+            found.setdefault(c, []).append((r, unit))
+        return {c: tuple(zip(*sorted(v))) for c, v in found.items()}
 
     def apply_number_policy(self):
         """Give every number the format of the policy for its unit (see :mod:`evbook.workbook.numformat`)."""
         if self.number_policy is None:
             return
+        headers = self.column_headers()
         for (row, col), value in self.values.items():
             text, fmt, is_num = self.shown[(row, col)]
             if (row, col) not in self._rewrite:
                 continue
             if (row, col) in self.axis_cells:
                 continue                    # the writer chose the axis format from its step
-            new = self.number_policy(fmt, self.unit_of(row, col), value)
+            new = self.number_policy(fmt, self.unit_of(row, col, headers), value)
             if new is None or new is fmt:
                 continue
             self._rewrite[(row, col)](new)
