@@ -9,7 +9,6 @@ from ..io.limits import check_study_budget
 from ..physics import steady
 from ..physics.derive import derive_requirements
 from .acceleration import compute as compute_acceleration
-from .acceleration import powertrain_of
 from .cycles import compute as compute_cycles
 from .dynamic import compute as compute_dynamic
 from .progress import Progress
@@ -54,7 +53,7 @@ def compute_models(inp, progress=None, no_limit=False) -> Models:
             models.dynamic = compute_dynamic(inp)
         except ValueError as exc:      # contradictory inputs the loader cannot see alone
             raise InputError("vehicle", str(exc), source=inp.source) from None
-        models.derived = derive_requirements(inp.si, powertrain_of(inp))
+        models.derived = derive_requirements(inp.si, models.dynamic.powertrain, run=models.dynamic.run)
     if inp.acceleration:               # requirements.acceleration (requirements.zero_to_sixty: the derived block)
         try:
             models.acceleration = compute_acceleration(inp)

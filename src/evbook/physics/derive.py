@@ -1176,7 +1176,7 @@ class DerivedRequirements:
         }
 
 
-def derive_requirements(si, motor, *, xtol=XTOL) -> DerivedRequirements:
+def derive_requirements(si, motor, *, xtol=XTOL, run=None) -> DerivedRequirements:
     """Component requirements from the vehicle requirements of one input file.
 
     Parameters
@@ -1186,6 +1186,8 @@ def derive_requirements(si, motor, *, xtol=XTOL) -> DerivedRequirements:
     motor : one motor or a Powertrain (see :func:`powertrain_of`).
     xtol : float
         Relative tolerance of the root-found values [-].
+    run : PowertrainRun, optional
+        The vehicle's 0-60 run (:func:`evbook.physics.powertrain_run.zero_to_sixty`), if already computed.
 
     Returns
     -------
@@ -1200,7 +1202,8 @@ def derive_requirements(si, motor, *, xtol=XTOL) -> DerivedRequirements:
     their samples together (:func:`evbook.physics.powertrain.acceleration_runs`).
     """
     powertrain = powertrain_of(si, motor)
-    run, _ = zero_to_sixty(si, powertrain)
+    if run is None:
+        run, _ = zero_to_sixty(si, powertrain)
     return DerivedRequirements(
         battery_power=required_battery_power(si, powertrain, xtol=xtol),
         torque_scale=required_torque_scale(si, powertrain, xtol=xtol),
