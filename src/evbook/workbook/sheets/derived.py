@@ -47,7 +47,7 @@ def write_derived(w, row: int) -> int:
          "kW", ("/" + constant(W_PER_HP / 1000, 15), "hp"),
          ("=battery_max_power/1000", si["battery_max_power"] / 1000), "=IF(ISNUMBER({n}),{c}-{n},\"n/a\")",
          '=IF(dynamic_results_stale,"STALE",IF(AND(ISNUMBER({n}),N({m})>=0),"PASS","FAIL"))', dd["zero_to_sixty_required_battery_power_text"]),
-        ("0-60 mph time", t60, "zero_to_sixty_required_torque_scale", "Minimum factor on the motor's torque column",
+        ("0-60 mph time", t60, "zero_to_sixty_required_torque_scale", "Minimum factor on every motor's torque (and datasheet power)",
          value_or_text(dd["zero_to_sixty_required_torque_scale"], 1.0, dd["zero_to_sixty_required_torque_scale_text"]),
          "-", None, ("=1", 1.0), "=IF(ISNUMBER({n}),{c}-{n},\"n/a\")",
          '=IF(dynamic_results_stale,"STALE",IF(AND(ISNUMBER({n}),N({m})>=0),"PASS","FAIL"))', dd["zero_to_sixty_required_torque_scale_text"]),
