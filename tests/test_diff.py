@@ -58,9 +58,23 @@ def books(tmp_path_factory):
     return out
 
 
+#: Each module workbook's computed cells, read once (reading is most of a diff's time; the comparison and the
+#: report are what these tests vary; run_diff and the command line read the files themselves in the tests
+#: below that call them).
+_COMPUTED: dict = {}
+
+
+def _diff(a, b, rtol=1e-9):
+    """The Diff of two of the module's workbooks, from their computed cells read once."""
+    for path in (a, b):
+        if path not in _COMPUTED:
+            _COMPUTED[path] = read_computed(path)
+    return compare_computed(_COMPUTED[a], _COMPUTED[b], rtol)
+
+
 def _json_diff(a, b, rtol=1e-9):
-    text, code = run_diff(a, b, rtol=rtol, fmt="json")
-    return json.loads(text), code
+    d = _diff(a, b, rtol)
+    return json.loads(d.render("json")), d.exit_code
 
 
 def _by_key(doc):
@@ -193,26 +207,28 @@ def test_all_formats_parse(books):
     a, b = books["f150"], books["heavy_battery"]
     text, code = run_diff(a, b, fmt="text")
     assert code == 1 and "cruise_motor_power" in text and "relative change" in text
-    md, _ = run_diff(a, b, fmt="markdown")
+    d = _diff(a, b)
+    assert d.render("text") == text                 # the same report from the cells read once
+    md = d.render("markdown")
     lines = md.splitlines()
     assert "| name or cell | change | old | new | relative change |" in lines
     header = lines.index("| name or cell | change | old | new | relative change |")
     assert lines[header + 1].startswith("|---")
     assert all(line.count(" | ") >= 4 for line in lines[header + 2:])
-    doc = json.loads(run_diff(a, b, fmt="json")[0])
+    doc = json.loads(d.render("json"))
     assert sum(doc["counts"].values()) == len(doc["changes"]) > 0
     assert doc["counts"]["changed"] > 0
     assert doc["compared"]["names"] > 100 and doc["compared"]["cells"] > 3000
 
 
 def test_max_rows_shortens_the_tables_only(books):
-    a, b = books["f150"], books["heavy_battery"]
-    full = json.loads(run_diff(a, b, fmt="json", max_rows=2)[0])
-    text, code = run_diff(a, b, max_rows=2)
+    d = _diff(books["f150"], books["heavy_battery"])
+    full = json.loads(d.render("json", 2))
+    text, code = d.render("text", 2), d.exit_code
     assert code == 1
     assert f"... and {len(full['changes']) - 2} more changes" in text
     assert f"{len(full['changes'])} changes" in text            # the summary still counts all
-    md = run_diff(a, b, fmt="markdown", max_rows=2)[0].splitlines()
+    md = d.render("markdown", 2).splitlines()
     table = md[md.index("| name or cell | change | old | new | relative change |"):]
     assert sum(line.startswith("| `") for line in table) == 2
     assert len(full["changes"]) > 1000                          # json lists everything
