@@ -177,7 +177,7 @@ class SimulatedWith:
 
 @dataclass(frozen=True)
 class CyclesSheet:
-    """The Cycles sheet's cells that readback and check read (drive cycles, issue 11)."""
+    """The Cycles sheet's cells that readback and check read (drive cycles)."""
 
     stale_row: int = 4          # cycles_results_stale in column stale_col, its words beside
     stale_col: int = 3

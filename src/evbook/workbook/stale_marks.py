@@ -1,4 +1,4 @@
-"""Make rebuild-only inputs and stale Python results visible in the workbook (issue 8, item 4).
+"""Make rebuild-only inputs and stale Python results visible in the workbook.
 
 Called by :func:`evbook.workbook.render` after every sheet is laid out:
 

@@ -40,7 +40,7 @@ def write_requirements(w):
     ws.freeze_panes(c.first_row, 0)
     row = c.first_row
     kw_hp = f"/{constant(W_PER_HP / 1000, 15)}"
-    cruise_target = w.typed_target("requirements_cruise_speed")     # in the unit typed (issue 9)
+    cruise_target = w.typed_target("requirements_cruise_speed")     # in the unit typed
     range_target = w.typed_target("requirements_range") if w.inputs.has_range else None
     rows = [
         ("Maximum cruise speed", cruise_target, "cruise_motor_power", "Rated motor power (eq. 4)",
