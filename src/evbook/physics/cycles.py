@@ -69,7 +69,7 @@ from ..io.cycle_data import Cycle  # noqa: F401  (re-exported: the trace the fun
 from . import coastdown
 from . import powertrain as pt
 from .energy import total_mass
-from .roadload import aerodynamic_drag, aerodynamic_lift, rolling_resistance_force
+from .roadload import aerodynamic_drag, rolling_resistance_force
 
 #: EPA city/highway weights of the combined label figure (40 CFR 600.210: 55 % city, 45 % highway).
 COMBINED_WEIGHTS = {"udds": 0.55, "hwfet": 0.45}

@@ -41,7 +41,6 @@ Vehicle Dynamics*, SAE, 1992 (the paper's ref. [6]).
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from dataclasses import dataclass, field
 
@@ -84,12 +83,6 @@ GEAR_SAMPLES = 12
 # ---------------------------------------------------------------------------
 # The vehicle model: one powertrain, forces at a speed and grade
 # ---------------------------------------------------------------------------
-def powertrain_of(si, motor) -> pt.Powertrain:
-    """The :class:`~evbook.physics.powertrain.Powertrain` of ``motor`` (a Powertrain already, or one motor
-    on ``si["vehicle_driven_axle"]``: :func:`evbook.physics.powertrain.as_powertrain`)."""
-    return pt.as_powertrain(si, motor)
-
-
 def _motors(powertrain):
     return [m for m in (powertrain.front, powertrain.rear) if m is not None]
 
@@ -128,19 +121,13 @@ def slope_percent(grade):
     return 100.0 * np.tan(grade)
 
 
-def scaled_motor(motor, torque_scale):
-    """A motor table (:class:`evbook.io.inputs.MotorCurve`) with its torque column times ``torque_scale``."""
-    rows = tuple((w, t * torque_scale, e) for w, t, e in motor.rows)
-    return dataclasses.replace(motor, rows=rows)
-
-
 def motor_speed_limit_vehicle_speed(si, motor):
     """Vehicle speed at which the fastest motor reaches its speed limit, V_lim = omega_max r / G [m/s].
 
-    ``motor``: one motor or a Powertrain (see :func:`powertrain_of`); uses
+    ``motor``: one motor or a Powertrain (see :func:`evbook.physics.powertrain.as_powertrain`); uses
     ``drivetrain_gear_ratio`` [-] and ``vehicle_wheel_radius`` [m].
     """
-    return _max_motor_speed(powertrain_of(si, motor)) * si["vehicle_wheel_radius"] / si["drivetrain_gear_ratio"]
+    return _max_motor_speed(pt.as_powertrain(si, motor)) * si["vehicle_wheel_radius"] / si["drivetrain_gear_ratio"]
 
 
 def _mass(si):
@@ -182,7 +169,7 @@ def tractive_forces(si, motor, speed, grade, **overrides):
     ----------
     si : dict
         SI inputs (the grade is taken from ``grade``, not ``environment_grade``).
-    motor : one motor or a Powertrain (see :func:`powertrain_of`).
+    motor : one motor or a Powertrain (see :func:`evbook.physics.powertrain.as_powertrain`).
     speed : float or array
         V [m/s], >= 0.
     grade : float
@@ -204,7 +191,7 @@ def tractive_forces(si, motor, speed, grade, **overrides):
     rule of :func:`evbook.physics.powertrain.axle_forces`) holds at any
     acceleration and grade, so it is also the limit in steady state.
     """
-    powertrain = powertrain_of(si, motor)
+    powertrain = pt.as_powertrain(si, motor)
     p, _ = pt.parameters(si, environment_grade=grade, **overrides)
     speed = np.asarray(speed, dtype=float)
     out = pt.state(p, powertrain, speed)
@@ -212,11 +199,6 @@ def tractive_forces(si, motor, speed, grade, **overrides):
     omega = out["motor_speed"]
     out["beyond_motor_speed"] = np.all([omega > m.top_speed for m in _motors(powertrain)], axis=0)
     return out
-
-
-def available_tractive_force(si, motor, speed, grade):
-    """Full-throttle tractive force F_x at a speed and grade (eqs. 21-23) [N]."""
-    return tractive_forces(si, motor, speed, grade)["tractive_force"]
 
 
 def _limited_by(forces) -> str:
@@ -404,7 +386,7 @@ def required_battery_power(si, motor, target=None, *, xtol=XTOL) -> TargetRequir
         SI inputs (:attr:`evbook.io.inputs.Inputs.si`); ``battery_max_power``
         [W] is the candidate's value (used only as a bracket end when it meets
         the target).
-    motor : one motor or a Powertrain (see :func:`powertrain_of`).
+    motor : one motor or a Powertrain (see :func:`evbook.physics.powertrain.as_powertrain`).
     target : AccelerationTarget, optional
         ``v_from``, ``v_to`` [m/s], ``within`` [s]; default the 0-60 mph
         requirement ``requirements_zero_to_sixty``.
@@ -436,7 +418,7 @@ def required_battery_power(si, motor, target=None, *, xtol=XTOL) -> TargetRequir
     eq. 17 with a = 0 and eq. 4). Upper end: the candidate's power if it meets
     the target, else P_sat. brentq on ln(P).
     """
-    powertrain = powertrain_of(si, motor)
+    powertrain = pt.as_powertrain(si, motor)
     target = _target(si, target)
     runs = _Runs(si, powertrain, target, "battery_max_power")
     speeds = _run_speeds(si, powertrain, target)
@@ -473,7 +455,7 @@ def required_torque_scale(si, motor, target=None, *, xtol=XTOL) -> TargetRequire
     ----------
     si : dict
         SI inputs; the battery power ``battery_max_power`` [W] stays as given.
-    motor : one motor or a Powertrain (see :func:`powertrain_of`).
+    motor : one motor or a Powertrain (see :func:`evbook.physics.powertrain.as_powertrain`).
     target : AccelerationTarget, optional
         Default the 0-60 mph requirement.
     xtol : float
@@ -501,7 +483,7 @@ def required_torque_scale(si, motor, target=None, *, xtol=XTOL) -> TargetRequire
     force never exceeds G s sum T_peak / r, so t >= m dV / that). Upper end 1
     if the given motors meet the target, else s_sat. brentq on ln(s).
     """
-    powertrain = powertrain_of(si, motor)
+    powertrain = pt.as_powertrain(si, motor)
     target = _target(si, target)
     runs = _Runs(si, powertrain, target, "motor_torque_scale")
     speeds = _run_speeds(si, powertrain, target)
@@ -569,7 +551,7 @@ class TargetResult:
 
 def target_result(si, motor, target=None, *, xtol=XTOL) -> TargetResult:
     """The run of one acceleration target (default the 0-60 mph requirement) and its derived values."""
-    powertrain = powertrain_of(si, motor)
+    powertrain = pt.as_powertrain(si, motor)
     target = _target(si, target)
     run = pt.acceleration_runs(si, powertrain, target.v_from, target.v_to)
     time = float(run.time)
@@ -626,7 +608,7 @@ def gear_ratio_speed_limit(si, motor):
     ----------
     si : dict
         SI inputs: ``requirements_cruise_speed`` [m/s], ``vehicle_wheel_radius`` [m].
-    motor : one motor or a Powertrain (see :func:`powertrain_of`).
+    motor : one motor or a Powertrain (see :func:`evbook.physics.powertrain.as_powertrain`).
 
     Returns
     -------
@@ -637,7 +619,7 @@ def gear_ratio_speed_limit(si, motor):
     omega = G V / r (the paper's G_4 of Fig. 7); a motor has no torque beyond
     its speed limit (the last table speed, or a datasheet's maximum speed).
     """
-    return _max_motor_speed(powertrain_of(si, motor)) * si["vehicle_wheel_radius"] / si["requirements_cruise_speed"]
+    return _max_motor_speed(pt.as_powertrain(si, motor)) * si["vehicle_wheel_radius"] / si["requirements_cruise_speed"]
 
 
 def gear_ratio_window(si, motor, *, xtol=XTOL, samples=GEAR_SAMPLES):
@@ -649,7 +631,7 @@ def gear_ratio_window(si, motor, *, xtol=XTOL, samples=GEAR_SAMPLES):
         SI inputs; the target is ``requirements_zero_to_sixty`` [s], the speed
         limit applies at ``requirements_cruise_speed`` [m/s];
         ``drivetrain_gear_ratio`` is replaced by each trial ratio.
-    motor : one motor or a Powertrain (see :func:`powertrain_of`).
+    motor : one motor or a Powertrain (see :func:`evbook.physics.powertrain.as_powertrain`).
     xtol : float
         Tolerance on ln(G) of the edges [-].
     samples : int
@@ -678,7 +660,7 @@ def gear_ratio_window(si, motor, *, xtol=XTOL, samples=GEAR_SAMPLES):
     t_60 is minimised (bounded Brent on ln G) between the fastest sample's
     neighbours before the window is declared empty.
     """
-    powertrain = powertrain_of(si, motor)
+    powertrain = pt.as_powertrain(si, motor)
     target = _target(si, None)
     # the one ratio the driven axles share: the drivetrain's, and any axle's own that is given with it
     driven = [axle for axle, m in (("front", powertrain.front), ("rear", powertrain.rear)) if m is not None]
@@ -789,7 +771,7 @@ def top_speed(si, motor):
     ----------
     si : dict
         SI inputs; the grade is ``environment_grade`` [rad].
-    motor : one motor or a Powertrain (see :func:`powertrain_of`).
+    motor : one motor or a Powertrain (see :func:`evbook.physics.powertrain.as_powertrain`).
 
     Returns
     -------
@@ -805,7 +787,7 @@ def top_speed(si, motor):
     vehicle cannot pass the first such speed, so it is the top speed even if
     the force exceeds the load again higher up.
     """
-    powertrain = powertrain_of(si, motor)
+    powertrain = pt.as_powertrain(si, motor)
     grade = si["environment_grade"]
     p, _ = pt.parameters(si)
     v_in = float(pt.motor_limit_speed(p, powertrain, 1)[0])  # the last speed with motor torque
@@ -873,7 +855,7 @@ class GradeLimit:
 
 
 def _grade_limit(si, motor, speed):
-    powertrain = powertrain_of(si, motor)
+    powertrain = pt.as_powertrain(si, motor)
 
     def net(theta):
         return float(tractive_forces(si, powertrain, speed, theta)["net_force"])
@@ -901,7 +883,7 @@ def max_grade_at_speed(si, motor, speed=None):
     ----------
     si : dict
         SI inputs; ``requirements_grade_speed`` [m/s] is the default speed.
-    motor : one motor or a Powertrain (see :func:`powertrain_of`).
+    motor : one motor or a Powertrain (see :func:`evbook.physics.powertrain.as_powertrain`).
     speed : float, optional
         V [m/s].
 
@@ -928,7 +910,7 @@ def max_start_grade(si, motor):
     ----------
     si : dict
         SI inputs.
-    motor : one motor or a Powertrain (see :func:`powertrain_of`).
+    motor : one motor or a Powertrain (see :func:`evbook.physics.powertrain.as_powertrain`).
 
     Returns
     -------
@@ -981,7 +963,7 @@ def gradeability(si, motor):
     ----------
     si : dict
         SI inputs; ``requirements_grade_speed`` [m/s], ``requirements_grade`` [rad].
-    motor : one motor or a Powertrain (see :func:`powertrain_of`).
+    motor : one motor or a Powertrain (see :func:`evbook.physics.powertrain.as_powertrain`).
 
     Returns
     -------
@@ -1047,7 +1029,7 @@ def component_requirements(si, motor, run=None):
     ----------
     si : dict
         SI inputs.
-    motor : one motor or a Powertrain (see :func:`powertrain_of`; the peaks
+    motor : one motor or a Powertrain (see :func:`evbook.physics.powertrain.as_powertrain`; the peaks
         depend on it, the rated values do not).
     run : PowertrainRun, optional
         :func:`evbook.physics.powertrain_run.zero_to_sixty` of the vehicle, if
@@ -1068,7 +1050,7 @@ def component_requirements(si, motor, run=None):
     at cruise. Peak: the 0-60 requirement "determines the maximum outputs
     from the batteries and the motors" (Sec. III).
     """
-    powertrain = powertrain_of(si, motor)
+    powertrain = pt.as_powertrain(si, motor)
     ss = steady_state(si)
     omega = float(si["requirements_cruise_speed"] * si["drivetrain_gear_ratio"] / si["vehicle_wheel_radius"])
     power = float(ss["cruise_wheel_power"])
@@ -1183,7 +1165,7 @@ def derive_requirements(si, motor, *, xtol=XTOL, run=None) -> DerivedRequirement
     ----------
     si : dict
         SI inputs (:attr:`evbook.io.inputs.Inputs.si`).
-    motor : one motor or a Powertrain (see :func:`powertrain_of`).
+    motor : one motor or a Powertrain (see :func:`evbook.physics.powertrain.as_powertrain`).
     xtol : float
         Relative tolerance of the root-found values [-].
     run : PowertrainRun, optional
@@ -1201,7 +1183,7 @@ def derive_requirements(si, motor, *, xtol=XTOL, run=None) -> DerivedRequirement
     The candidate's own run gives the peak values; the searches simulate
     their samples together (:func:`evbook.physics.powertrain.acceleration_runs`).
     """
-    powertrain = powertrain_of(si, motor)
+    powertrain = pt.as_powertrain(si, motor)
     if run is None:
         run, _ = zero_to_sixty(si, powertrain)
     return DerivedRequirements(

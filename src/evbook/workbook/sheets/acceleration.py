@@ -61,12 +61,6 @@ def write_acceleration(w, row: int) -> int:
         b.colour_status(ws, row, c.status)
         ws.write_string(row, c.candidate_is, f"traction limited {res.traction_limited_share:.0%} of the time"
                         if _num(res.traction_limited_share) else res.reason, b.f_name)
-        if t.name == "acceleration_0mph_60mph_time" and w.dynamic is None:
-            # the paper's output name, for a vehicle without the Dynamic sheet
-            b.formula(ws, row, c.us, f"={t.name}", res.time if _num(res.time) else "n/a",
-                      b.f_output if _num(res.time) else b.f_formula_gen)
-            b.define("zero_to_sixty_time", SHEET_REQ, row, c.us, unit="s")
-            ws.write_string(row, c.us_unit, "s [zero_to_sixty_time]", b.f_text)
         row += 1
         # derived battery power and torque scale
         stem = t.name[:-len("_time")]
@@ -97,11 +91,4 @@ def write_acceleration(w, row: int) -> int:
             b.colour_status(ws, row, c.status)
             ws.write_string(row, c.candidate_is, text, b.f_name)
             row += 1
-    if w.dynamic is None:
-        why = ("a motor per axle" if acc.axle == "all" else "a datasheet motor")
-        row += 1
-        ws.write_string(row, c.requirement, f"No Dynamic and Trace sheets: they show the paper's one-motor table model "
-                                f"(motor.curve); this vehicle has {why}. Its acceleration is computed above "
-                                f"(evbook.physics.powertrain).", b.f_name)
-        row += 1
     return row
