@@ -38,3 +38,13 @@ def charts_on_sheet(path, sheet: str) -> int:
             dpart = sheet_rels[drawing.get(R_ID)]
             count += len(ET.fromstring(z.read(dpart)).findall(".//c:chart", NS))
         return count
+
+
+def named_values(path) -> dict:
+    """The cached value of every single-cell defined name of the workbook at ``path`` (openpyxl, data only)."""
+    import openpyxl
+
+    from evbook.verify.engines import defined_names
+
+    wb = openpyxl.load_workbook(path, data_only=True)
+    return {n: wb[s][c.replace("$", "")].value for n, (s, c) in defined_names(path).items() if ":" not in c}

@@ -15,6 +15,7 @@ import pytest
 from evbook.io import cycle_data, loader
 from evbook.model import cycles as model_cycles
 from evbook.physics import cycles as cy
+from _xlsx import named_values
 from evbook.verify.engines import FormulasModel, cached_values, defined_names
 from evbook.workbook.build import build_workbook
 from vehicles import ROOT, variant, write_yaml
@@ -38,11 +39,6 @@ def measured_book(tmp_path_factory):
     x = root / "m.xlsx"
     build_workbook(y, x)
     return y, x
-
-
-def named_values(path):
-    wb = openpyxl.load_workbook(path, data_only=True)
-    return {n: wb[s][c.replace("$", "")].value for n, (s, c) in defined_names(path).items() if ":" not in c}
 
 
 def independent_wheel_energy(time, speed, m, m_rot, a, b, c, m_test, sub=16):

@@ -19,6 +19,7 @@ from _lo import require_libreoffice
 from evbook.cli import main as cli
 from evbook.io import cycle_data
 from evbook.io.loader import load
+from _xlsx import named_values
 from evbook.verify.engines import cached_values, defined_names, recalculate_libreoffice
 from evbook.workbook.build import build_workbook
 from _uno import start_uno_office
@@ -39,16 +40,6 @@ def f150_book(tmp_path_factory):
     x = root / "f150.xlsx"
     build_workbook(y, x)
     return y, x
-
-
-def named_values(path):
-    dn = defined_names(path)
-    wb = openpyxl.load_workbook(path, data_only=True)
-    out = {}
-    for name, (sheet, cell) in dn.items():
-        if ":" not in cell:
-            out[name] = wb[sheet][cell.replace("$", "")].value
-    return out
 
 
 def expected_from_reference(si, name):

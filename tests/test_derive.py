@@ -428,7 +428,8 @@ def test_derive_requirements_names_and_consistency(f150):
                  "gear_ratio_min", "gear_ratio_max", "top_speed", "max_grade_at_speed", "max_start_grade",
                  "rated_motor_power", "peak_battery_current"):
         assert name in out
-    assert set(out) == set(derive.UNITS)
+    # every name has its unit; only a vehicle with a motor on each axle has the per-axle gear windows
+    assert set(out) == {n for n in derive.UNITS if not n.startswith(("front_", "rear_"))}
     assert abs(t60(dict(si, battery_max_power=out["zero_to_sixty_required_battery_power"]), motor) - 10) < TIME_TOL
     assert out["max_grade_at_speed"] == d.gradeability.at_speed.slope
     assert out["grade_passes"] is True

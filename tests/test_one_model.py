@@ -3,7 +3,8 @@
 A matrix over the motor's form (the paper's table, a datasheet) x the driven axle (front, rear, all) x
 with and without the optional acceleration targets. Each cell is rendered in memory; its outputs are the
 defined names that are not inputs (not on the Inputs sheet). Expected: every cell has the outputs of the
-paper's F-150 (rear, table motor); a motor per axle adds exactly the torque of each axle's motor; each
+paper's F-150 (rear, table motor); a motor per axle adds exactly the torque of each axle's motor and the
+window of each axle's own gear ratio (with its PASS/FAIL); each
 acceleration target adds exactly its own names (``acceleration_<from>_<to>_*``). Nothing else differs.
 """
 
@@ -20,7 +21,7 @@ from evbook.io.loader import loads
 from evbook.model.pipeline import compute_models
 from evbook.workbook.layout import SHEET_INPUTS
 from evbook.workbook.writer import render
-from vehicles import template_data
+from vehicles import template_data, write_yaml
 
 TABLE = template_data()["motor"]                         # the F-150's motor table (the paper's form)
 DATASHEET = {"description": "datasheet motor (a test vehicle)", "peak_torque": "350 N*m",
@@ -72,7 +73,9 @@ def test_every_powertrain_has_the_paper_vehicles_outputs(matrix):
                  "rated_motor_torque", "peak_motor_torque", "peak_motor_power", "peak_battery_power",
                  "peak_battery_current", "zero_to_sixty_margin", "zero_to_sixty_status"):
         assert name in paper, name
-    per_axle = {"peak_front_motor_torque", "peak_rear_motor_torque"}
+    per_axle = {"peak_front_motor_torque", "peak_rear_motor_torque",
+                *(f"{pre}{axle}_gear_ratio_{edge}" for axle in ("front", "rear") for edge in ("min", "max")
+                  for pre in ("", "req_status_"))}
     target_names = {f"acceleration_{a}_{b}_{what}" for a, b in (("0mph", "60mph"), ("50mph", "70mph"))
                     for what in ("time", "required_battery_power", "required_torque_scale")}
     for (form, axle, targets), names in matrix.items():
@@ -129,3 +132,31 @@ def test_a_table_and_a_datasheet_motor_of_the_same_curve_give_the_same_results()
     assert v1.speed == pytest.approx(v2.speed, rel=1e-9) and v1.limited_by == v2.limited_by
     assert g1.at_speed.slope == pytest.approx(g2.at_speed.slope, rel=1e-9)
     assert g1.start.slope == pytest.approx(g2.start.slope, rel=1e-9)
+
+
+def test_front_and_rear_ratios_of_their_own_give_a_window_per_axle_and_no_shared_one(tmp_path):
+    """An AWD vehicle whose axles have reduction gears of their own: the same output names as the AWD cell
+    of the matrix; the shared ratio's window is n/a (neither PASS nor FAIL); each axle's window is a number
+    with its verdict; the workbook's formulas, recomputed by the check, agree with their cached values."""
+    from evbook.api import build_workbook
+    from evbook.verify.check import check_workbook
+    from _xlsx import named_values
+
+    data = _vehicle("datasheet", "all", False)
+    data["front_motor"]["gear_ratio"], data["rear_motor"]["gear_ratio"] = 8.0, 10.0
+    assert _outputs(data) == _outputs(_vehicle("datasheet", "all", False))
+    path = tmp_path / "own_ratios.xlsx"
+    build_workbook(write_yaml(tmp_path / "vehicle.yaml", data), path)
+    values = named_values(path)
+    assert values["gear_ratio_min"].startswith("n/a") and values["req_status_gear_ratio_min"] == "n/a"
+    assert values["req_status_gear_ratio_max"] == "n/a"
+    for axle, own in (("front", 8.0), ("rear", 10.0)):
+        lo, hi = values[f"{axle}_gear_ratio_min"], values[f"{axle}_gear_ratio_max"]
+        assert 0 <= lo < hi
+        expected = "PASS" if lo <= own <= hi else "FAIL"
+        assert values[f"req_status_{axle}_gear_ratio_min"] in ("PASS", "FAIL")
+        assert (values[f"req_status_{axle}_gear_ratio_min"] == "PASS" and
+                values[f"req_status_{axle}_gear_ratio_max"] == "PASS") == (expected == "PASS")
+    report = check_workbook(path, engine="xleval")
+    assert report.ok, report.text()
+

@@ -13,6 +13,7 @@ import math
 import numpy as np
 import pytest
 
+from evbook.physics import derive
 from evbook.physics import powertrain as pt
 from _time_oracle import simulate_zero_to_sixty
 from evbook.physics.dynamics import traction_limit_front, traction_limit_rear
@@ -244,6 +245,37 @@ def test_awd_with_different_front_and_rear_gears_agrees_with_an_independent_inte
                    rear_motor_gear_ratio=front_ratio)
     one = awd_car(environment_road_friction_coefficient=0.8, drivetrain_gear_ratio=front_ratio)
     assert pt.acceleration_runs(same, P).time == pt.acceleration_runs(one, P).time
+
+
+@pytest.mark.parametrize("axle, target", [("front", 3.8), ("rear", 3.8), ("front", 4.5)])
+def test_each_axles_gear_ratio_window_against_an_independent_integration(axle, target):
+    """With front and rear ratios of their own there is no one shared ratio; the window of each axle's
+    ratio (the other axle's as given): just above its lower edge the test's own RK4 of the AWD force balance
+    meets the 0-60 target, just below it misses; the upper edge is that motor's speed limit at cruise."""
+    cruise = 200 / 3.6
+    si = awd_car(front_motor_gear_ratio=8.0, rear_motor_gear_ratio=10.0, requirements_zero_to_sixty=target,
+                 requirements_cruise_speed=cruise)
+    P = pt.Powertrain(front=FRONT, rear=REAR)
+    shared = derive.gear_ratio_window(si, P)
+    assert not shared.feasible and shared.text.startswith("n/a")
+    w = derive.gear_ratio_window(si, P, axle=axle)
+    assert w.feasible
+    key = f"{axle}_motor_gear_ratio"
+    above = _independent_awd(dict(si, **{key: w.gear_ratio_min * (1 + 1e-3)}), FRONT, REAR, 0.0, SIXTY)
+    below = _independent_awd(dict(si, **{key: w.gear_ratio_min * (1 - 1e-3)}), FRONT, REAR, 0.0, SIXTY)
+    assert above <= target < below
+    motor = FRONT if axle == "front" else REAR
+    assert w.gear_ratio_max == pytest.approx(motor.max_speed * si["vehicle_wheel_radius"] / cruise, rel=1e-12)
+
+
+def test_an_axle_whose_partner_alone_meets_the_target_has_no_lower_gear_limit():
+    si = awd_car(front_motor_gear_ratio=8.0, rear_motor_gear_ratio=10.0, requirements_zero_to_sixty=12.0)
+    P = pt.Powertrain(front=FRONT, rear=REAR)
+    # the rear motor alone (front torque zero) does 0-60 well within 12 s, by the test's own integration
+    assert _independent_awd(si, pt.DatasheetMotor(1e-9, 1e-6, FRONT.max_speed, efficiency=0.92), REAR,
+                            0.0, SIXTY) < 12.0
+    w = derive.gear_ratio_window(si, P, axle="front")
+    assert w.feasible and w.gear_ratio_min == 0.0 and "the other axle alone meets the target" in w.text
 
 
 # ---------------------------------------------------------------------------

@@ -622,16 +622,33 @@ def gear_ratio_speed_limit(si, motor):
     return _max_motor_speed(pt.as_powertrain(si, motor)) * si["vehicle_wheel_radius"] / si["requirements_cruise_speed"]
 
 
-def gear_ratio_window(si, motor, *, xtol=XTOL, samples=GEAR_SAMPLES):
+def axle_ratio(si, axle) -> float:
+    """The gear ratio of one axle's motor [-]: its own (``<axle>_motor_gear_ratio``), else the drivetrain's."""
+    own = si.get(f"{axle}_motor_gear_ratio")
+    return own if own is not None else si["drivetrain_gear_ratio"]
+
+
+def _driven(powertrain):
+    """The driven axles, front first, with their motors."""
+    return [(axle, m) for axle, m in (("front", powertrain.front), ("rear", powertrain.rear)) if m is not None]
+
+
+def gear_ratio_window(si, motor, *, axle=None, xtol=XTOL, samples=GEAR_SAMPLES):
     """Gear ratios that meet the 0-60 target and keep the motors within their speed limit.
 
     Parameters
     ----------
     si : dict
         SI inputs; the target is ``requirements_zero_to_sixty`` [s], the speed
-        limit applies at ``requirements_cruise_speed`` [m/s];
-        ``drivetrain_gear_ratio`` is replaced by each trial ratio.
+        limit applies at ``requirements_cruise_speed`` [m/s].
     motor : one motor or a Powertrain (see :func:`evbook.physics.powertrain.as_powertrain`).
+    axle : {None, "front", "rear"}
+        None: the one ratio every driven axle shares (``drivetrain_gear_ratio``
+        and any axle's own ratio given with it are replaced by each trial
+        ratio); when the axles' ratios differ there is no such ratio and the
+        window is ``n/a``. ``"front"`` or ``"rear"``: that axle's ratio
+        (``<axle>_motor_gear_ratio``) alone, the other axle's as given, the
+        speed limit that of this axle's motor.
     xtol : float
         Tolerance on ln(G) of the edges [-].
     samples : int
@@ -649,40 +666,52 @@ def gear_ratio_window(si, motor, *, xtol=XTOL, samples=GEAR_SAMPLES):
     60 mph is never reached). The window is {G : t_60(G) <= target} intersected
     with G <= G_max_speed = omega_max r / V_cruise.
 
-    Search range: from G_kin = m V_60 r / (t_60 sum T_peak) (the net force never
-    exceeds G sum T_peak / r, so every smaller G is too slow; halved until a
-    ratio too slow is found if a downhill grade breaks the bound) up to
-    G_top = min(G_max_speed, just below omega_max r / V_60). ``samples``
-    log-spaced ratios are simulated together; the feasible run around the
-    fastest sample is taken (the feasible set is assumed to be one interval,
-    as for a U-shape) and each inner edge is refined with brentq on ln(G). An
-    edge at G_top is the speed limit itself. When no sample meets the target,
-    t_60 is minimised (bounded Brent on ln G) between the fastest sample's
-    neighbours before the window is declared empty.
+    Search range: from G_kin up to G_top = min(G_max_speed, just below
+    omega_max r / V_60). The net force never exceeds sum_i G_i T_peak,i / r,
+    so a 0-60 within t_60 needs G_kin = (m V_60 r / t_60 - sum over the axles
+    held of G_i T_peak,i) / T_peak of the varied motors; every smaller G is
+    too slow (halved until a ratio too slow is found if a downhill grade
+    breaks the bound, or if the axle held alone meets the target).
+    ``samples`` log-spaced ratios are simulated together; the feasible run
+    around the fastest sample is taken (the feasible set is assumed to be one
+    interval, as for a U-shape) and each inner edge is refined with brentq on
+    ln(G). An edge at G_top is the speed limit itself. When no sample meets
+    the target, t_60 is minimised (bounded Brent on ln G) between the fastest
+    sample's neighbours before the window is declared empty.
     """
     powertrain = pt.as_powertrain(si, motor)
     target = _target(si, None)
-    # the one ratio the driven axles share: the drivetrain's, and any axle's own that is given with it
-    driven = [axle for axle, m in (("front", powertrain.front), ("rear", powertrain.rear)) if m is not None]
-    own = [f"{axle}_motor_gear_ratio" for axle in driven if si.get(f"{axle}_motor_gear_ratio") is not None]
-    ratios = {si.get(f"{axle}_motor_gear_ratio") or si["drivetrain_gear_ratio"] for axle in driven}
-    g_speed = gear_ratio_speed_limit(si, powertrain)
-    if len(ratios) > 1:
-        return GearRatioWindow(False, math.nan, math.nan, g_speed, "", math.nan, math.nan,
-                               "n/a: the front and rear axles have gear ratios of their own "
-                               f"({', '.join(f'{r:g}' for r in sorted(ratios))}); the window of one shared ratio "
-                               "does not apply", 0)
-    runs = _Runs(si, powertrain, target, ("drivetrain_gear_ratio", *own))
+    driven = _driven(powertrain)
     radius = si["vehicle_wheel_radius"]
-    g_sixty = _max_motor_speed(powertrain) * radius / SIXTY_MPH * (1.0 - 1e-9)
+    if axle is None:
+        ratios = {axle_ratio(si, a) for a, _ in driven}
+        own = [f"{a}_motor_gear_ratio" for a, _ in driven if si.get(f"{a}_motor_gear_ratio") is not None]
+        keys, varied, held, whose = ("drivetrain_gear_ratio", *own), powertrain, [], "the motor's"
+        g_speed = gear_ratio_speed_limit(si, powertrain)
+        if len(ratios) > 1:
+            return GearRatioWindow(False, math.nan, math.nan, g_speed, "", math.nan, math.nan,
+                                   "n/a: the front and rear axles have gear ratios of their own "
+                                   f"({', '.join(f'{r:g}' for r in sorted(ratios))}); see the window of each "
+                                   "axle's ratio", 0)
+    else:
+        mine = dict(driven)
+        if axle not in mine:
+            raise ValueError(f"the {axle} axle is not driven")
+        keys, whose = (f"{axle}_motor_gear_ratio",), f"the {axle} motor's"
+        varied = pt.Powertrain(**{axle: mine[axle]})
+        held = [(a, (axle_ratio(si, a), m)) for a, m in driven if a != axle]
+        g_speed = _max_motor_speed(varied) * radius / si["requirements_cruise_speed"]
+    runs = _Runs(si, powertrain, target, keys)
+    g_sixty = _max_motor_speed(varied) * radius / SIXTY_MPH * (1.0 - 1e-9)
     if g_speed <= g_sixty:
         g_top, top_words = g_speed, "motor speed at cruise"
     else:
         g_top, top_words = g_sixty, "motor speed at 60 mph"
-    g_kin = _mass(si) * SIXTY_MPH * radius / (target.within * _peak_torque(powertrain))
-    g_lo = min(g_kin, 0.5 * g_top)
+    held_torque = sum(g * _peak_torque(pt.Powertrain(**{a: m})) for a, (g, m) in held)
+    g_kin = (_mass(si) * SIXTY_MPH * radius / target.within - held_torque) / _peak_torque(varied)
+    g_lo = min(g_kin, 0.5 * g_top) if g_kin > 0.0 else 0.5 * g_top
     us = [float(u) for u in np.linspace(math.log(g_lo), math.log(g_top), samples)]
-    for _ in range(30):                          # the bound fails only downhill
+    for _ in range(30):                          # the bound fails only downhill, or with an axle held
         if runs.excess(us[0]) > 0.0:
             break
         us.insert(0, us[0] - math.log(2.0))
@@ -700,13 +729,13 @@ def gear_ratio_window(si, motor, *, xtol=XTOL, samples=GEAR_SAMPLES):
             times = np.array([runs.time(u) for u in us])
             k = us.index(u_min)
             best_u, best_t = u_min, float(times[k])
+    where = "the cruise speed" if top_words.endswith("cruise") else "60 mph"
     if best_t > target.within:
         best_run = runs.run(best_u)
         best_t = best_run.time
         best = f"best 0-60 mph time {best_t:.4g} s at G = {math.exp(best_u):.4g}" if best_run.reached else \
             f"60 mph is not reached at any ratio tried ({best_run.reason})"
-        text = (f"empty: no gear ratio up to {g_top:.4g} (the motor's speed limit at "
-                f"{'the cruise speed' if top_words.endswith('cruise') else '60 mph'}) meets the "
+        text = (f"empty: no gear ratio up to {g_top:.4g} ({whose} speed limit at {where}) meets the "
                 f"{target.within:g} s target; {best}")
         return GearRatioWindow(False, math.nan, math.nan, g_speed, "", math.exp(best_u),
                                best_t if best_run.reached else math.nan, text, runs.count)
@@ -716,7 +745,10 @@ def gear_ratio_window(si, motor, *, xtol=XTOL, samples=GEAR_SAMPLES):
     j = k
     while j < len(us) - 1 and runs.excess(us[j + 1]) <= 0.0:
         j += 1
-    if i == 0:                                   # even the smallest ratio tried meets the target
+    lower = ""
+    if i == 0 and held:                          # the axle held meets the target with no help from this one
+        g_min, lower = 0.0, "; the other axle alone meets the target, so any smaller ratio does too"
+    elif i == 0:                                 # even the smallest ratio tried meets the target
         g_min = math.exp(us[0])
     else:
         g_min = math.exp(solvers.brentq(runs.excess, us[i - 1], us[i], xtol=xtol))
@@ -724,10 +756,10 @@ def gear_ratio_window(si, motor, *, xtol=XTOL, samples=GEAR_SAMPLES):
         g_max, upper = g_top, top_words
     else:
         g_max, upper = math.exp(solvers.brentq(runs.excess, us[j], us[j + 1], xtol=xtol)), "0-60 time"
-    note = {"motor speed at cruise": " (upper end: the motor's speed limit at the cruise speed)",
-            "motor speed at 60 mph": " (upper end: the motor's speed limit at 60 mph)",
+    note = {"motor speed at cruise": f" (upper end: {whose} speed limit at the cruise speed)",
+            "motor speed at 60 mph": f" (upper end: {whose} speed limit at 60 mph)",
             "0-60 time": " (both ends: the 0-60 time)"}[upper]
-    text = f"{g_min:.4g} to {g_max:.4g}{note}"
+    text = f"{g_min:.4g} to {g_max:.4g}{note}{lower}"
     if np.any(times[:max(i - 1, 0)] <= target.within) or np.any(times[j + 2:] <= target.within):
         text += "; other sampled ratios outside this range also meet the target"
     return GearRatioWindow(True, g_min, g_max, g_speed, upper, math.exp(best_u), best_t, text, runs.count)
@@ -1082,6 +1114,9 @@ UNITS = {
     "gear_ratio_max": "-",
     "gear_ratio_speed_limit": "-",
     "gear_ratio_window_text": "",
+    **{f"{axle}_{key}": unit for axle in ("front", "rear")
+       for key, unit in (("gear_ratio_min", "-"), ("gear_ratio_max", "-"), ("gear_ratio_speed_limit", "-"),
+                         ("gear_ratio_window_text", ""))},
     "top_speed": "m/s",
     "top_speed_limited_by": "",
     "max_grade_at_speed": "%",
@@ -1115,16 +1150,23 @@ class DerivedRequirements:
     gradeability: Gradeability
     components: ComponentRequirements
     candidate_run: PowertrainRun = field(repr=False, compare=False, default=None)
+    #: with a motor on each axle: the window of each axle's own ratio, the other's as given
+    axle_gear_ratios: dict = field(default_factory=dict)
 
     @property
     def simulations(self) -> int:
         """Runs simulated in total."""
-        return 1 + self.battery_power.evaluations + self.torque_scale.evaluations + self.gear_ratio.evaluations
+        return (1 + self.battery_power.evaluations + self.torque_scale.evaluations + self.gear_ratio.evaluations
+                + sum(g.evaluations for g in self.axle_gear_ratios.values()))
 
     def to_dict(self) -> dict:
         """Flat values by name (units in :data:`UNITS`; nan where infeasible)."""
         p, s, g, v, gr, c = (self.battery_power, self.torque_scale, self.gear_ratio, self.top_speed,
                              self.gradeability, self.components)
+        axles = {f"{axle}_{key}": value for axle, w in self.axle_gear_ratios.items()
+                 for key, value in (("gear_ratio_min", w.gear_ratio_min), ("gear_ratio_max", w.gear_ratio_max),
+                                    ("gear_ratio_speed_limit", w.gear_ratio_speed_limit),
+                                    ("gear_ratio_window_text", w.text))}
         return {
             "zero_to_sixty_required_battery_power": p.value,
             "zero_to_sixty_required_battery_power_text": p.text,
@@ -1136,6 +1178,7 @@ class DerivedRequirements:
             "gear_ratio_max": g.gear_ratio_max,
             "gear_ratio_speed_limit": g.gear_ratio_speed_limit,
             "gear_ratio_window_text": g.text,
+            **axles,
             "top_speed": v.speed,
             "top_speed_limited_by": v.limited_by,
             "max_grade_at_speed": gr.at_speed.slope,
@@ -1175,7 +1218,8 @@ def derive_requirements(si, motor, *, xtol=XTOL, run=None) -> DerivedRequirement
     -------
     DerivedRequirements
         Minimum battery power and torque scale for the 0-60 target, gear
-        ratio window, top speed, gradeability (with PASS/FAIL against
+        ratio window (and, with a motor on each axle, the window of each
+        axle's own ratio), top speed, gradeability (with PASS/FAIL against
         ``requirements_grade``), rated and peak component values.
 
     Notes
@@ -1194,4 +1238,6 @@ def derive_requirements(si, motor, *, xtol=XTOL, run=None) -> DerivedRequirement
         gradeability=gradeability(si, powertrain),
         components=component_requirements(si, powertrain, run),
         candidate_run=run,
+        axle_gear_ratios={axle: gear_ratio_window(si, powertrain, axle=axle, xtol=xtol)
+                          for axle, _ in _driven(powertrain)} if len(_driven(powertrain)) == 2 else {},
     )

@@ -41,38 +41,55 @@ def write_derived(w, row: int) -> int:
     def value_or_text(v, scale, text):
         return v * scale if _num(v) else text
 
+    pass_fail = '=IF(dynamic_results_stale,"STALE",IF(AND(ISNUMBER({n}),N({m})>=0),"PASS","FAIL"))'
+
+    def gear_rows(axle):
+        """The window of the ratio all driven axles share (``axle`` None) or of one axle's own ratio."""
+        pre, whose = ("", "") if axle is None else (f"{axle}_", f"{axle} axle's ")
+        text = dd[f"{pre}gear_ratio_window_text"]
+        # the ratio in use: the axle's own where given (for the shared ratio: the first axle's own), else the drivetrain's
+        own = next((f"{a}_motor_gear_ratio" for a in ((axle,) if axle else ("front", "rear"))
+                    if si.get(f"{a}_motor_gear_ratio") is not None), "drivetrain_gear_ratio")
+        cand = (f"={own}", si[own])
+        # the shared window does not exist when the axles have ratios of their own: n/a, not a FAIL
+        status = '=IF(dynamic_results_stale,"STALE","n/a")' if text.startswith("n/a") else pass_fail
+        held = "" if axle is None else ", the other axle's as given"
+        return [
+            ("0-60 mph time and cruise speed", t60, f"{pre}gear_ratio_min",
+             f"Smallest {whose}gear ratio meeting the 0-60 target{held}",
+             value_or_text(dd[f"{pre}gear_ratio_min"], 1.0, text), "-", None, cand,
+             "=IF(ISNUMBER({n}),{c}-{n},\"n/a\")", status, text),
+            ("0-60 mph time and cruise speed", cruise, f"{pre}gear_ratio_max",
+             f"Largest {whose}gear ratio (0-60 target, motor speed limit at cruise{held})",
+             value_or_text(dd[f"{pre}gear_ratio_max"], 1.0, text), "-", None, cand,
+             "=IF(ISNUMBER({n}),{n}-{c},\"n/a\")", status, text),
+        ]
+
     rows = [
         ("0-60 mph time", t60, "zero_to_sixty_required_battery_power", "Minimum battery power for the target",
          value_or_text(dd["zero_to_sixty_required_battery_power"], 1e-3, dd["zero_to_sixty_required_battery_power_text"]),
          "kW", ("/" + constant(W_PER_HP / 1000, 15), "hp"),
          ("=battery_max_power/1000", si["battery_max_power"] / 1000), "=IF(ISNUMBER({n}),{c}-{n},\"n/a\")",
-         '=IF(dynamic_results_stale,"STALE",IF(AND(ISNUMBER({n}),N({m})>=0),"PASS","FAIL"))', dd["zero_to_sixty_required_battery_power_text"]),
+         pass_fail, dd["zero_to_sixty_required_battery_power_text"]),
         ("0-60 mph time", t60, "zero_to_sixty_required_torque_scale", "Minimum factor on every motor's torque (and datasheet power)",
          value_or_text(dd["zero_to_sixty_required_torque_scale"], 1.0, dd["zero_to_sixty_required_torque_scale_text"]),
          "-", None, ("=1", 1.0), "=IF(ISNUMBER({n}),{c}-{n},\"n/a\")",
-         '=IF(dynamic_results_stale,"STALE",IF(AND(ISNUMBER({n}),N({m})>=0),"PASS","FAIL"))', dd["zero_to_sixty_required_torque_scale_text"]),
-        ("0-60 mph time and cruise speed", t60, "gear_ratio_min", "Smallest gear ratio meeting the 0-60 target",
-         value_or_text(dd["gear_ratio_min"], 1.0, dd["gear_ratio_window_text"]), "-", None,
-         ("=drivetrain_gear_ratio", si["drivetrain_gear_ratio"]), "=IF(ISNUMBER({n}),{c}-{n},\"n/a\")",
-         '=IF(dynamic_results_stale,"STALE",IF(AND(ISNUMBER({n}),N({m})>=0),"PASS","FAIL"))', dd["gear_ratio_window_text"]),
-        ("0-60 mph time and cruise speed", cruise, "gear_ratio_max",
-         "Largest gear ratio (0-60 target, motor speed limit at cruise)",
-         value_or_text(dd["gear_ratio_max"], 1.0, dd["gear_ratio_window_text"]), "-", None,
-         ("=drivetrain_gear_ratio", si["drivetrain_gear_ratio"]), "=IF(ISNUMBER({n}),{n}-{c},\"n/a\")",
-         '=IF(dynamic_results_stale,"STALE",IF(AND(ISNUMBER({n}),N({m})>=0),"PASS","FAIL"))', dd["gear_ratio_window_text"]),
+         pass_fail, dd["zero_to_sixty_required_torque_scale_text"]),
+        *gear_rows(None),
+        *(row for axle in d.axle_gear_ratios for row in gear_rows(axle)),
         ("Maximum cruise speed", cruise, "top_speed", "Top speed (tractive force = road load, or motor speed limit)",
          value_or_text(dd["top_speed"], 3.6, "n/a"), "km/h", ("/" + constant(MPS_PER_MPH * 3.6, 15), "mph"),
          cruise[:2], "=IF(ISNUMBER({n}),{n}-{c},\"n/a\")",
-         '=IF(dynamic_results_stale,"STALE",IF(AND(ISNUMBER({n}),N({m})>=0),"PASS","FAIL"))', f"limited by {dd['top_speed_limited_by']}"),
+         pass_fail, f"limited by {dd['top_speed_limited_by']}"),
         ("Gradeability at requirements.grade_speed", grade, "max_grade_at_speed",
          f"Steepest grade held at {si['requirements_grade_speed'] * 3.6:.0f} km/h",
          value_or_text(dd["max_grade_at_speed"], 1.0, "n/a"), "%", None,
          grade[:2], "=IF(ISNUMBER({n}),{n}-{c},\"n/a\")",
-         '=IF(dynamic_results_stale,"STALE",IF(AND(ISNUMBER({n}),N({m})>=0),"PASS","FAIL"))', f"limited by {dd['max_grade_at_speed_limited_by']}"),
+         pass_fail, f"limited by {dd['max_grade_at_speed_limited_by']}"),
         ("Gradeability from rest", grade, "max_start_grade", "Steepest grade to start on from rest",
          value_or_text(dd["max_start_grade"], 1.0, "n/a"), "%", None,
          grade[:2], "=IF(ISNUMBER({n}),{n}-{c},\"n/a\")",
-         '=IF(dynamic_results_stale,"STALE",IF(AND(ISNUMBER({n}),N({m})>=0),"PASS","FAIL"))', f"limited by {dd['max_start_grade_limited_by']}"),
+         pass_fail, f"limited by {dd['max_start_grade_limited_by']}"),
     ]
     shown = {id(t60): w.typed_target("requirements_zero_to_sixty"),
              id(cruise): w.typed_target("requirements_cruise_speed"),
@@ -103,7 +120,7 @@ def write_derived(w, row: int) -> int:
             mvalue = "n/a"
         b.formula(ws, row, c.margin, margin_f.format(n=name, c=c_ref), mvalue, b.f_formula if _num(mvalue)
                   else b.f_formula_gen)
-        svalue = "PASS" if _num(mvalue) and mvalue >= 0 else "FAIL"
+        svalue = "n/a" if status_f.endswith('"n/a")') else "PASS" if _num(mvalue) and mvalue >= 0 else "FAIL"
         b.formula(ws, row, c.status, status_f.format(n=name, m=m_ref), svalue, b.f_check)
         b.define(f"req_status_{name}", SHEET_REQ, row, c.status, unit="PASS/FAIL/STALE")
         w.r[f"req_status_{name}"] = svalue

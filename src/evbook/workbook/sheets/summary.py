@@ -127,24 +127,8 @@ def write_summary(w):
         ws.write_string(row, 6, setby, b.f_name)
         row += 1
     if w.derived is not None:
-        d = w.derived.to_dict()
-        lo, hi = d["gear_ratio_min"], d["gear_ratio_max"]
-        num = all(isinstance(x, float) and x == x for x in (lo, hi))
-        text = f"{lo:.2f} to {hi:.2f}" if num else d["gear_ratio_window_text"]
-        ws.write_string(row, 0, "Gear ratio window (0-60 target, motor speed at cruise)", b.f_text)
-        b.formula(ws, row, 1, '=IF(AND(ISNUMBER(gear_ratio_min),ISNUMBER(gear_ratio_max)),TEXT(gear_ratio_min,'
-                              '"0.00")&" to "&TEXT(gear_ratio_max,"0.00"),"n/a")', text if num else "n/a",
-                  b.f_formula_gen)
-        ws.write_string(row, 2, "-", b.f_text)
-        b.formula(ws, row, 3, "=drivetrain_gear_ratio", si["drivetrain_gear_ratio"], b.f_formula)
-        ws.write_string(row, 4, "-", b.f_text)
-        st = [r.get("req_status_gear_ratio_min", "FAIL"), r.get("req_status_gear_ratio_max", "FAIL")]
-        b.formula(ws, row, 5, '=IF(OR(req_status_gear_ratio_min="STALE",req_status_gear_ratio_max="STALE"),'
-                              '"STALE",IF(AND(req_status_gear_ratio_min="PASS",req_status_gear_ratio_max="PASS"),'
-                              '"PASS","FAIL"))', "PASS" if st == ["PASS", "PASS"] else "FAIL", b.f_check)
-        b.colour_status(ws, row, 5)
-        ws.write_string(row, 6, "0-60 mph time, maximum cruise speed", b.f_name)
-        row += 1
+        for axle in (None, *w.derived.axle_gear_ratios):
+            row = _gear_window_row(w, row, axle)
     # vehicle-level results against the vehicle requirements
     if not w.inputs.has_range:
         ws.write_string(row, 0, f"Driving range: {NO_RANGE_WORDS}", b.f_name)
@@ -190,3 +174,32 @@ def write_summary(w):
 
 
 __all__ = ["write_summary", "SHEET_SUMMARY"]
+
+
+def _gear_window_row(w, row, axle):
+    """One gear-ratio window on the Summary: the ratio every driven axle shares (``axle`` None) or one axle's."""
+    b, ws, si, r = w.b, w.ws_summary, w.si, w.r
+    d = w.derived.to_dict()
+    pre = "" if axle is None else f"{axle}_"
+    lo_n, hi_n = f"{pre}gear_ratio_min", f"{pre}gear_ratio_max"
+    lo, hi = d[lo_n], d[hi_n]
+    num = all(isinstance(x, float) and x == x for x in (lo, hi))
+    label = "Gear ratio window" if axle is None else f"{axle.capitalize()} axle's gear ratio window"
+    ws.write_string(row, 0, f"{label} (0-60 target, motor speed at cruise)", b.f_text)
+    b.formula(ws, row, 1, f'=IF(AND(ISNUMBER({lo_n}),ISNUMBER({hi_n})),TEXT({lo_n},'
+                          f'"0.00")&" to "&TEXT({hi_n},"0.00"),"n/a")', f"{lo:.2f} to {hi:.2f}" if num else "n/a",
+              b.f_formula_gen)
+    ws.write_string(row, 2, "-", b.f_text)
+    own = next((f"{a}_motor_gear_ratio" for a in ((axle,) if axle else ("front", "rear"))
+                if si.get(f"{a}_motor_gear_ratio") is not None), "drivetrain_gear_ratio")
+    b.formula(ws, row, 3, f"={own}", si[own], b.f_formula)
+    ws.write_string(row, 4, "-", b.f_text)
+    s_lo, s_hi = f"req_status_{lo_n}", f"req_status_{hi_n}"
+    st = [r.get(s_lo, "FAIL"), r.get(s_hi, "FAIL")]
+    cached = ("STALE" if "STALE" in st else "PASS" if st == ["PASS", "PASS"]
+              else "n/a" if st == ["n/a", "n/a"] else "FAIL")
+    b.formula(ws, row, 5, f'=IF(OR({s_lo}="STALE",{s_hi}="STALE"),"STALE",IF(AND({s_lo}="PASS",{s_hi}="PASS"),'
+                          f'"PASS",IF(AND({s_lo}="n/a",{s_hi}="n/a"),"n/a","FAIL")))', cached, b.f_check)
+    b.colour_status(ws, row, 5)
+    ws.write_string(row, 6, "0-60 mph time, maximum cruise speed", b.f_name)
+    return row + 1
