@@ -48,3 +48,25 @@ def named_values(path) -> dict:
 
     wb = openpyxl.load_workbook(path, data_only=True)
     return {n: wb[s][c.replace("$", "")].value for n, (s, c) in defined_names(path).items() if ":" not in c}
+
+
+def formulas_of(path):
+    """What a rule over formula texts needs, from one read of the file's XML parts (a tenth of openpyxl's time):
+    ``({(sheet, "A1"): "=text"}, {(sheet, "A1") of the array formulas}, {name: "'Sheet'!$A$1:$A$9"})``.
+    xlsxwriter writes each formula in full in its cell (no shared formulas), text XML-unescaped by ElementTree."""
+    with zipfile.ZipFile(path) as z:
+        book = ET.fromstring(z.read("xl/workbook.xml"))
+        book_rels = _rels(z, "xl/workbook.xml")
+        formulas, arrays = {}, set()
+        for s in book.find("m:sheets", NS):
+            sheet = s.get("name")
+            root = ET.fromstring(z.read(book_rels[s.get(R_ID)]))
+            for c in root.iter(f"{{{NS['m']}}}c"):
+                f = c.find("m:f", NS)
+                if f is not None and f.text:
+                    formulas[(sheet, c.get("r"))] = "=" + f.text
+                    if f.get("t") == "array":
+                        arrays.add((sheet, c.get("r")))
+        names = {d.get("name"): d.text for d in book.iter(f"{{{NS['m']}}}definedName")
+                 if d.get("localSheetId") is None and not d.get("name", "").startswith("_xlnm.")}
+    return formulas, arrays, names

@@ -7,6 +7,7 @@ import pytest
 
 from evbook.verify.engines import defined_names, formula_cells
 from evbook.workbook.array_rule import array_shape_problems, multi_cell_names
+from _xlsx import formulas_of
 
 
 def _array_cells(path) -> set:
@@ -23,14 +24,23 @@ def _array_cells(path) -> set:
 
 
 def _problems(path):
-    ranges = multi_cell_names({n: ref for n, (_, ref) in defined_names(path).items()})
-    arrays = _array_cells(path)
+    formulas, arrays, names = formulas_of(path)
+    ranges = multi_cell_names(names)
     out = []
-    for (sheet, addr), text in formula_cells(path).items():
+    for (sheet, addr), text in formulas.items():
         problems = array_shape_problems(text, ranges, array=(sheet, addr) in arrays)
         if problems:
             out.append(f"{sheet}!{addr}: {'; '.join(dict.fromkeys(problems))}: {text[:140]}")
     return out
+
+
+def test_one_read_of_the_xml_gives_what_openpyxl_reads(template_books):
+    """The fast reader of the rule test against openpyxl's reading of the same file (formulas, arrays, names)."""
+    book = template_books["ioniq5_awd"]
+    formulas, arrays, names = formulas_of(book)
+    assert formulas == formula_cells(book)
+    assert arrays == _array_cells(book)
+    assert multi_cell_names(names) == multi_cell_names({n: ref for n, (_, ref) in defined_names(book).items()})
 
 
 def test_every_formula_of_the_templates_and_test_vehicles_follows_the_array_rule(template_books, built_books):
