@@ -34,19 +34,54 @@ def pytest_collection_modifyitems(config, items):
             item.add_marker(pytest.mark.formulas)
 
 
-@pytest.fixture(scope="session")
-def built_books(tmp_path_factory):
-    """Every vehicle of VEHICLES built once: {key: (yaml path, xlsx path)}."""
+def _shared_root(tmp_path_factory):
+    """A folder all of this run's xdist workers share (the workers' base folders have one parent per run,
+    ``PYTEST_XDIST_TESTRUNUID`` names the run); this process's own base folder without xdist."""
+    import os
+
+    run = os.environ.get("PYTEST_XDIST_TESTRUNUID")
+    base = tmp_path_factory.getbasetemp()
+    root = base.parent / f"shared-{run}" if run else base / "shared"
+    root.mkdir(parents=True, exist_ok=True)
+    return root
+
+
+def _shared_books(tmp_path_factory, folder, sources):
+    """Build each ``(key, yaml path or data)`` of ``sources`` once for the whole run, whichever worker comes
+    first: the others wait on the book's lock and find it written. Workers walk the list from opposite ends so
+    that two build different books at once. Read-only use: tests that edit a book copy it first."""
+    import fcntl
+    import os
+
     from evbook.workbook.build import build_workbook
 
-    root = tmp_path_factory.mktemp("books")
+    root = _shared_root(tmp_path_factory) / folder
+    root.mkdir(exist_ok=True)
+    worker = os.environ.get("PYTEST_XDIST_WORKER", "gw0")
+    order = list(sources) if int(worker.removeprefix("gw") or 0) % 2 == 0 else list(reversed(sources))
     out = {}
-    for key, changes in VEHICLES.items():
-        y = write_yaml(root / f"{key}.yaml", variant(**changes))
-        x = root / f"{key}.xlsx"
-        build_workbook(y, x)
+    for key, source in order:
+        y, x = root / f"{key}.yaml", root / f"{key}.xlsx"
+        with open(root / f"{key}.lock", "w") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)
+            if not x.exists():
+                if isinstance(source, dict):
+                    write_yaml(y, source)
+                else:
+                    y = source
+                partial = root / f"{key}.partial.xlsx"
+                build_workbook(y, partial)
+                os.replace(partial, x)
+            elif not isinstance(source, dict):
+                y = source
         out[key] = (y, x)
-    return out
+    return {key: out[key] for key, _ in sources}
+
+
+@pytest.fixture(scope="session")
+def built_books(tmp_path_factory):
+    """Every vehicle of VEHICLES built once per run: {key: (yaml path, xlsx path)}."""
+    return _shared_books(tmp_path_factory, "books", [(k, variant(**c)) for k, c in VEHICLES.items()])
 
 
 @pytest.fixture(scope="session")
@@ -59,11 +94,7 @@ def f150_engine(built_books):
 
 @pytest.fixture(scope="session")
 def _template_book(tmp_path_factory):
-    from evbook.workbook.build import build_workbook
-
-    out = tmp_path_factory.mktemp("template") / "f150.xlsx"
-    build_workbook(TEMPLATE, out)
-    return out
+    return _shared_books(tmp_path_factory, "templates", [("f150", TEMPLATE)])["f150"][1]
 
 
 @pytest.fixture
@@ -76,14 +107,9 @@ def template_book(_template_book, tmp_path):
 
 @pytest.fixture(scope="session")
 def template_books(tmp_path_factory):
-    """Every template (templates/*.yaml) built once: {stem: xlsx path}."""
-    from evbook.workbook.build import build_workbook
+    """Every template (templates/*.yaml) built once per run: {stem: xlsx path}."""
     from vehicles import ROOT
 
-    root = tmp_path_factory.mktemp("templates")
-    out = {}
-    for y in sorted((ROOT / "templates").glob("*.yaml")):
-        x = root / f"{y.stem}.xlsx"
-        build_workbook(y, x)
-        out[y.stem] = x
-    return out
+    books = _shared_books(tmp_path_factory, "templates",
+                          [(y.stem, y) for y in sorted((ROOT / "templates").glob("*.yaml"))])
+    return {key: x for key, (_, x) in books.items()}
