@@ -56,13 +56,11 @@ def to_data(inp: inputs_mod.Inputs) -> dict:
                            "time_s": [_num(float(x)) for x in spec["time_s"]],
                            "speed_mps": [_num(float(x)) for x in spec["speed_mps"]]}
                           for spec in inp.cycle_specs]
-    if inp.motor is not None:
-        data["motor"] = _table_motor(inp.motor)
     if inp.si.get("vehicle_driven_axle") == "all":
         for axle in ("front", "rear"):
             data[f"{axle}_motor"] = _motor_block(inp, f"{axle}_motor", inp.motors[axle])
-    elif inp.motor is None and inp.motors:
-        data["motor"] = _motor_block(inp, "motor", next(iter(inp.motors.values())))
+    elif inp.motors:
+        data["motor"] = _motor_block(inp, "motor", inp.motor or next(iter(inp.motors.values())))
     if inp.acceleration_given:
         targets: dict = {}
         for (index, key), item in inp.block_items("acceleration").items():
@@ -101,6 +99,9 @@ def _motor_block(inp: inputs_mod.Inputs, block: str, motor) -> dict:
     for key in inputs_mod.AXLE_GEAR_KEYS:
         if key in items:
             out[key] = _num(items[key].value)
+    for key in inputs_mod.RATING_KEYS:
+        if key in items:
+            out[key] = items[key].as_text
     return out
 
 

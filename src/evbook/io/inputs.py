@@ -448,6 +448,36 @@ def axle_gear_fields(block: str) -> dict:
     }
 
 
+#: Optional keys of every motor block, either form: its continuous (S1) ratings and how long the peak may be held.
+RATING_KEYS = ("continuous_power", "continuous_torque", "peak_duration")
+
+
+def rating_fields(block: str) -> dict:
+    """``{key: BlockField}`` of a motor's duty ratings (optional keys, either form of the block): continuous
+    (S1, IEC 60034-1) power and torque, and the time its peak curve may be held."""
+    where = "front axle" if block == "front_motor" else "rear axle" if block == "rear_motor" else "motor"
+    src = "Datasheet: continuous (S1) rating, IEC 60034-1 (beyond the paper)"
+    return {
+        "continuous_power": BlockField((block, "continuous_power"), f"Continuous power ({where})", "P_S1", "power",
+                                       src, "Mechanical power the motor may deliver without a time limit: held "
+                                       "against the cruise, the grade at speed", block=block, required=False, **POS),
+        "continuous_torque": BlockField((block, "continuous_torque"), f"Continuous torque ({where})", "T_S1",
+                                        "torque", src, "Torque the motor may deliver without a time limit: held "
+                                        "against the cruise, the grade and each drive cycle's RMS torque",
+                                        block=block, required=False, **POS),
+        "peak_duration": BlockField((block, "peak_duration"), f"Peak rating duration ({where})", "t_peak", "time",
+                                    src, "How long the motor may run above its continuous power (e.g. 30 s, 60 s): "
+                                    "held against the 0-60 mph run's time above it", block=block, required=False,
+                                    **POS),
+    }
+
+
+def motor_option_fields(block: str) -> dict:
+    """``{key: BlockField}`` of a motor block's optional scalars, either form: its duty ratings and, on an axle
+    (``front_motor``, ``rear_motor``), its own reduction gear."""
+    return {**(axle_gear_fields(block) if block != "motor" else {}), **rating_fields(block)}
+
+
 def target_fields(index: int, stem: str) -> dict:
     """``{key: BlockField}`` of acceleration target ``index`` (``from``, ``to``, ``within``)."""
     path = ("requirements", "acceleration", f"[{index}]")

@@ -16,7 +16,7 @@ from pathlib import Path
 from ..errors import InputError
 from . import powertrain_inputs, studies
 from .cycle_data import load_cycles
-from .inputs import (AXLE_GEAR_KEYS, FIELDS, MOTOR_KEYS, axle_gear_fields, REQUIREMENT_LISTS, SECTIONS, SPECIAL_KEYS,
+from .inputs import (AXLE_GEAR_KEYS, FIELDS, MOTOR_KEYS, RATING_KEYS, motor_option_fields, REQUIREMENT_LISTS, SECTIONS, SPECIAL_KEYS,
                      STUDY_DEFAULTS, STUDY_FIELDS, TEXT_PATHS, TOP_LEVEL, MAX_FIG2_RANGES, RANGE_INPUTS, AmbiguousText,
                      Field, InputItem, Inputs, MotorCurve, check_bounds, format_number, key_text, plain_number,
                      range_field, rear_drive_possible, suggest)
@@ -30,10 +30,10 @@ def _load_motor(block, lines, err, path=("motor",), axle=False):
     if not isinstance(block, dict):
         raise err(path, "must be a mapping with speed_unit, torque_unit and curve")
     for key in block:
-        if key not in MOTOR_KEYS and not (axle and key in AXLE_GEAR_KEYS):
+        if key not in MOTOR_KEYS + RATING_KEYS and not (axle and key in AXLE_GEAR_KEYS):
             if key in AXLE_GEAR_KEYS:
                 powertrain_inputs.check_keys({key: None}, path, err, MOTOR_KEYS, "table form")
-            raise err(path + (key,), f"unknown key{suggest(key, MOTOR_KEYS + (AXLE_GEAR_KEYS if axle else ()))}")
+            raise err(path + (key,), f"unknown key{suggest(key, MOTOR_KEYS + RATING_KEYS + (AXLE_GEAR_KEYS if axle else ()))}")
     for key in ("speed_unit", "torque_unit", "curve"):
         if block.get(key) is None:
             raise err(path + (key,), "missing required key")
@@ -352,8 +352,8 @@ def _any_motor(block, path, lines, err, inputs: Inputs, axle=False):
         motor, items = powertrain_inputs.load_datasheet_motor(block, path, err, make_item, axle=axle)
     else:
         motor = _load_motor(block, lines, err, path, axle=axle)
-        gear = axle_gear_fields(path[0]) if axle else {}
-        items = [make_item(f, block[key]) for key, f in gear.items() if block.get(key) is not None]
+        options = motor_option_fields(path[0])
+        items = [make_item(f, block[key]) for key, f in options.items() if block.get(key) is not None]
     for it in items:
         inputs.items[it.name] = it
     return motor
@@ -421,6 +421,12 @@ def _load_motors(data, inputs: Inputs, lines, err):
                 raise err((key,), "missing required key: vehicle.driven_axle is all")
             inputs.motors[key.split("_")[0]] = _any_motor(blocks[key], (key,), motor_lines, motor_err, inputs,
                                                           axle=True)
+        for key in RATING_KEYS:          # the motors' ratings add up: every motor's, or none
+            given = [b for b in ("front_motor", "rear_motor") if f"{b}_{key}" in inputs.items]
+            if len(given) == 1:
+                other = "rear_motor" if given[0] == "front_motor" else "front_motor"
+                raise motor_err((other, key), f"missing: {given[0]}.{key} is given, and the continuous-duty "
+                                              "requirements hold the motors' ratings together (give both or neither)")
     elif data.get("motor") is not None:
         motor = _any_motor(data["motor"], ("motor",), lines, err, inputs)
         inputs.motors[axle] = motor

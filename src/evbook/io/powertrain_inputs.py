@@ -33,7 +33,8 @@ import re
 from dataclasses import dataclass, replace
 from difflib import get_close_matches
 
-from .inputs import AXLE_GEAR_KEYS, InputItem, check_bounds, format_number, motor_fields, target_fields
+from .inputs import (AXLE_GEAR_KEYS, RATING_KEYS, InputItem, check_bounds, format_number, motor_fields,
+                     motor_option_fields, target_fields)
 from .limits import MAX_DESCRIPTION_CHARS, MAX_MOTOR_ROWS, text_problem
 from .units import UnitProblem, parse_quantity
 
@@ -152,7 +153,7 @@ def load_datasheet_motor(block, path, err, make_item, axle=False) -> tuple:
     """
     if not isinstance(block, dict):
         raise err(path, "must be a mapping: peak_torque, peak_power, max_speed, efficiency")
-    check_keys(block, path, err, DATASHEET_KEYS + (AXLE_GEAR_KEYS if axle else ()), "datasheet form")
+    check_keys(block, path, err, DATASHEET_KEYS + RATING_KEYS + (AXLE_GEAR_KEYS if axle else ()), "datasheet form")
     fields = motor_fields(path[0])
     items = {}
     for key in ("peak_torque", "peak_power", "max_speed"):
@@ -172,9 +173,13 @@ def load_datasheet_motor(block, path, err, make_item, axle=False) -> tuple:
         raise err(path + ("max_speed",), f"must exceed the base speed peak_power / peak_torque "
                                          f"({power / torque * 30 / math.pi:.5g} rpm)")
     desc = description(block, path, err)
-    for key in AXLE_GEAR_KEYS if axle else ():
+    for key, f in motor_option_fields(path[0]).items():
         if block.get(key) is not None:
-            items[key] = make_item(fields[key], block[key])
+            items[key] = make_item(f, block[key])
+    for key, peak in (("continuous_power", "peak_power"), ("continuous_torque", "peak_torque")):
+        if key in items and items[key].si > items[peak].si:
+            raise err(path + (key,), f"must not exceed {peak} ({items[peak].as_text}): a continuous rating is "
+                                     "at most the peak")
     motor = MotorDatasheet(peak_torque=torque, peak_power=power, max_speed=speed, efficiency=eff,
                            efficiency_speed=eff_speed, efficiency_value=eff_value, description=desc,
                            efficiency_typed=eff_typed)

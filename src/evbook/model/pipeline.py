@@ -53,7 +53,8 @@ def compute_models(inp, progress=None, no_limit=False) -> Models:
             models.dynamic = compute_dynamic(inp)
         except ValueError as exc:      # contradictory inputs the loader cannot see alone
             raise InputError("vehicle", str(exc), source=inp.source) from None
-        models.derived = derive_requirements(inp.si, models.dynamic.powertrain, run=models.dynamic.run)
+        models.derived = derive_requirements(inp.si, models.dynamic.powertrain, run=models.dynamic.run,
+                                             trace=models.dynamic.trace)
     if inp.acceleration:               # requirements.acceleration (requirements.zero_to_sixty: the derived block)
         try:
             models.acceleration = compute_acceleration(inp)

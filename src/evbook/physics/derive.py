@@ -1100,6 +1100,105 @@ def component_requirements(si, motor, run=None):
 
 
 # ---------------------------------------------------------------------------
+# Continuous duty: the demands held against the motors' continuous (S1) ratings
+# ---------------------------------------------------------------------------
+MOTOR_BLOCK_NAMES = ("motor", "front_motor", "rear_motor")
+
+
+def motor_ratings(si) -> dict:
+    """The motors' duty ratings added up: ``{"continuous_power" [W], "continuous_torque" [N*m]: sum over the
+    motors, "peak_duration" [s]: the shortest}`` of the ratings the input gives (absent keys left out).
+
+    The sums hold the motors together against one demand (the controller shares the torque; with one gear
+    ratio the motor torques add at the shaft speed G V / r).
+    """
+    out = {}
+    for key, combine in (("continuous_power", sum), ("continuous_torque", sum), ("peak_duration", min)):
+        given = [si[f"{b}_{key}"] for b in MOTOR_BLOCK_NAMES if si.get(f"{b}_{key}") is not None]
+        if given:
+            out[key] = float(combine(given))
+    return out
+
+
+def time_above(time, value, level) -> float:
+    """Time [s] a sampled quantity spends above ``level``, linear between samples (exact for a
+    piecewise-linear signal).
+
+    Parameters
+    ----------
+    time : array
+        t [s], increasing.
+    value : array
+        The quantity at ``time`` (any unit).
+    level : float
+        The threshold, in the unit of ``value``.
+    """
+    t, x = np.asarray(time, float), np.asarray(value, float) - level
+    h, x0, x1 = np.diff(t), x[:-1], x[1:]
+    both = (x0 > 0) & (x1 > 0)
+    cross = (x0 > 0) != (x1 > 0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        part = np.where(x0 > 0, x0, x1) / np.abs(x1 - x0)       # the share of a crossing step above the level
+    return float(np.sum(h[both]) + np.sum((h * part)[cross]))
+
+
+@dataclass(frozen=True)
+class ContinuousDuty:
+    """Demands on the motors held against their continuous ratings (see :func:`continuous_duty`).
+
+    Attributes
+    ----------
+    ratings : dict
+        :func:`motor_ratings` (SI).
+    cruise_power, cruise_torque : float
+        At the maximum cruise speed on ``environment_grade``: P = F V (eq. 4) [W], T = P r / (V G) [N*m].
+    grade_power, grade_torque : float
+        Climbing ``requirements_grade`` at ``requirements_grade_speed`` (eqs. 1-4) [W], [N*m].
+    time_above_continuous_power : float
+        Time of the 0-60 mph run with the motors' power above their continuous power [s]; nan without one.
+    """
+
+    ratings: dict
+    cruise_power: float
+    cruise_torque: float
+    grade_power: float
+    grade_torque: float
+    time_above_continuous_power: float
+
+
+def continuous_duty(si, trace) -> ContinuousDuty:
+    """The continuous-duty demands of one vehicle (eqs. 1-4 at the cruise and the grade speed; the 0-60 run).
+
+    Parameters
+    ----------
+    si : dict
+        SI inputs: the motors' ratings (``<block>_continuous_power`` [W] ...), ``requirements_cruise_speed``,
+        ``requirements_grade_speed`` [m/s], ``requirements_grade``, ``environment_grade`` [rad],
+        ``drivetrain_gear_ratio`` [-], ``vehicle_wheel_radius`` [m] and the road-load inputs.
+    trace : PowertrainTrace
+        The 0-60 mph run in time (:func:`evbook.physics.powertrain_run.zero_to_sixty`).
+
+    Notes
+    -----
+    The road load is the steady-state model's (eqs. 1-3, static weight in R_x as in the paper), so the cruise
+    demand is the SteadyState sheet's rated motor power (eq. 4). Motor torque at a wheel speed: the shaft
+    turns at omega = G V / r, so T = P / omega (no gear loss, as eq. 4).
+    """
+    ratings = motor_ratings(si)
+    r, g = si["vehicle_wheel_radius"], si["drivetrain_gear_ratio"]
+
+    def demand(speed, grade):
+        power = float(road_load_force(si, speed, grade)) * speed                # eqs. 1-4
+        return power, power * r / (speed * g)
+
+    cruise = demand(si["requirements_cruise_speed"], si["environment_grade"])
+    grade = demand(si["requirements_grade_speed"], si["requirements_grade"])
+    above = (time_above(trace.time, trace.motor_power, ratings["continuous_power"])
+             if "continuous_power" in ratings else math.nan)
+    return ContinuousDuty(ratings, *cruise, *grade, above)
+
+
+# ---------------------------------------------------------------------------
 # Everything, for the workbook
 # ---------------------------------------------------------------------------
 #: Units of :meth:`DerivedRequirements.to_dict` (SI, grades as slopes in %).
@@ -1152,6 +1251,8 @@ class DerivedRequirements:
     candidate_run: PowertrainRun = field(repr=False, compare=False, default=None)
     #: with a motor on each axle: the window of each axle's own ratio, the other's as given
     axle_gear_ratios: dict = field(default_factory=dict)
+    #: the continuous-duty demands (with the motors' ratings, when the input gives them)
+    duty: ContinuousDuty = None
 
     @property
     def simulations(self) -> int:
@@ -1201,7 +1302,7 @@ class DerivedRequirements:
         }
 
 
-def derive_requirements(si, motor, *, xtol=XTOL, run=None) -> DerivedRequirements:
+def derive_requirements(si, motor, *, xtol=XTOL, run=None, trace=None) -> DerivedRequirements:
     """Component requirements from the vehicle requirements of one input file.
 
     Parameters
@@ -1211,8 +1312,9 @@ def derive_requirements(si, motor, *, xtol=XTOL, run=None) -> DerivedRequirement
     motor : one motor or a Powertrain (see :func:`evbook.physics.powertrain.as_powertrain`).
     xtol : float
         Relative tolerance of the root-found values [-].
-    run : PowertrainRun, optional
-        The vehicle's 0-60 run (:func:`evbook.physics.powertrain_run.zero_to_sixty`), if already computed.
+    run, trace : PowertrainRun, PowertrainTrace, optional
+        The vehicle's 0-60 run and its trace (:func:`evbook.physics.powertrain_run.zero_to_sixty`), if already
+        computed.
 
     Returns
     -------
@@ -1228,8 +1330,8 @@ def derive_requirements(si, motor, *, xtol=XTOL, run=None) -> DerivedRequirement
     their samples together (:func:`evbook.physics.powertrain.acceleration_runs`).
     """
     powertrain = pt.as_powertrain(si, motor)
-    if run is None:
-        run, _ = zero_to_sixty(si, powertrain)
+    if run is None or trace is None:
+        run, trace = zero_to_sixty(si, powertrain)
     return DerivedRequirements(
         battery_power=required_battery_power(si, powertrain, xtol=xtol),
         torque_scale=required_torque_scale(si, powertrain, xtol=xtol),
@@ -1240,4 +1342,5 @@ def derive_requirements(si, motor, *, xtol=XTOL, run=None) -> DerivedRequirement
         candidate_run=run,
         axle_gear_ratios={axle: gear_ratio_window(si, powertrain, axle=axle, xtol=xtol)
                           for axle, _ in _driven(powertrain)} if len(_driven(powertrain)) == 2 else {},
+        duty=continuous_duty(si, trace),
     )

@@ -489,7 +489,7 @@ def _text_cell(wb, name, key=None, source=None):
 def _read_motor_block(wb, block, cells, source):
     """A motor block (``motor``, ``front_motor``, ``rear_motor``) from its cells: the datasheet form (input rows,
     an efficiency table), or the table form (the motor table); None if the workbook has neither."""
-    gear = inputs_mod.axle_gear_fields(block) if block != "motor" else {}
+    options = inputs_mod.motor_option_fields(block)
     if name_ref(wb, f"{block}_peak_torque") is None:
         motor = _read_motor(wb, cells, block, source)
     else:
@@ -508,7 +508,7 @@ def _read_motor_block(wb, block, cells, source):
             motor["efficiency"] = _read_scalar(wb, f, cells, source)
     if motor is None:
         return None
-    for key, f in gear.items():
+    for key, f in options.items():
         value = _read_scalar(wb, f, cells, source, required=False)
         if value is not None:
             motor[key] = value

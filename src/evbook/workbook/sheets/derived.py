@@ -14,6 +14,8 @@ from __future__ import annotations
 import math
 
 from ...io.units import MPS_PER_MPH, W_PER_HP
+from ...model.equations import drag_formula
+from ...physics.derive import MOTOR_BLOCK_NAMES
 from ..layout import REQUIREMENTS, SHEET_REQ, SUPPLIER, cell
 from ..formula_meaning import constant
 
@@ -127,7 +129,7 @@ def write_derived(w, row: int) -> int:
         b.colour_status(ws, row, c.status)
         ws.write_string(row, c.candidate_is, how, b.f_name)
         row += 1
-    return _supplier_block(w, row + 1)
+    return _continuous_block(w, _supplier_block(w, row + 1))
 
 
 def _supplier_block(w, row):
@@ -172,3 +174,101 @@ def _supplier_block(w, row):
             ws.write_string(row, c.peak_unit, unit, b.f_text)
         row += 1
     return row
+
+
+def _rating_sum(si, key, scale=""):
+    """Live sum of the motors' ``key`` ratings (``motor_continuous_power``, ...), or None when none is given."""
+    names = [f"{b}_{key}" for b in MOTOR_BLOCK_NAMES if si.get(f"{b}_{key}") is not None]
+    return None if not names else f"=({'+'.join(names)}){scale}"
+
+
+def _continuous_block(w, row):
+    """The motors' continuous (S1) and peak-duration ratings against the demands that last: the cruise at the
+    maximum cruise speed and the climb of requirements.grade at requirements.grade_speed (eqs. 1-4, live), each
+    drive cycle's RMS torque (live, Cycles sheet), the 0-60 mph run's time above the continuous power (Python).
+    Written only when a motor gives a rating."""
+    duty = w.derived.duty
+    if duty is None or not duty.ratings:
+        return row
+    b, ws, si, c = w.b, w.ws_req, w.si, REQUIREMENTS
+    ratings = duty.ratings
+    ws.write_string(row + 1, c.requirement, "Continuous duty: the motors' datasheet ratings (IEC 60034-1 S1 "
+                    "continuous; peak duration) against the demands that last", b.f_subtitle)
+    row += 2
+    for col, h in enumerate(c.block_headers):
+        ws.write_string(row, col, h, b.f_header)
+    row += 1
+    measured = "vehicle_road_load_a" in si
+    v_g, v_c = "requirements_grade_speed", "requirements_cruise_speed"
+    omega = f"({v_g}*drivetrain_gear_ratio/vehicle_wheel_radius)"
+    cruise_t, grade_t = w.typed_target(v_c), w.typed_target("requirements_grade")
+    # (vehicle requirement, its target, verdict stem, defined name of a new demand, label, (formula, cached),
+    #  unit, rating key, rating scale); each verdict is req_status_continuous_<stem>
+    demands = [
+        ("Maximum cruise speed", cruise_t, "cruise_power", None,
+         "Motor power at the cruise speed (eq. 4: cruise_motor_power)", ("=cruise_motor_power", duty.cruise_power / 1000),
+         "kW", "continuous_power", "/1000"),
+        ("Maximum cruise speed", cruise_t, "cruise_torque", None,
+         "Motor torque at the cruise speed, P r / (V G) (rated_motor_torque)",
+         ("=rated_motor_torque", duty.cruise_torque), "N*m", "continuous_torque", ""),
+        ("Grade at requirements.grade_speed", grade_t, "grade_power", "grade_motor_power",
+         f"Motor power climbing the grade at {si[v_g] * 3.6:.0f} km/h (eqs. 1-4: (R_x + W sin(theta) + D_A) V)",
+         (f"=(rolling_resistance+total_weight*SIN(requirements_grade)+{drag_formula(v_g, measured)})*{v_g}/1000",
+          duty.grade_power / 1000), "kW", "continuous_power", "/1000"),
+        ("Grade at requirements.grade_speed", grade_t, "grade_torque", "grade_motor_torque",
+         "Motor torque climbing the grade, P / (G V / r)", (f"=grade_motor_power*1000/{omega}", duty.grade_torque),
+         "N*m", "continuous_torque", ""),
+    ]
+    if w.cycles is not None:
+        for r in w.cycles.rows:
+            name = r.cycle.name
+            demands.append((f"Drive cycle {name}", None, f"cycle_{name}_rms_torque", None,
+                            f"RMS motor torque over the cycle (Cycles sheet: cycle_{name}_rms_torque)",
+                            (f"=cycle_{name}_rms_torque", r.result.rms_torque), "N*m", "continuous_torque", ""))
+    for req, target, stem, define, label, (formula, value), unit, key, scale in demands:
+        rating = _rating_sum(si, key, scale)
+        if rating is None:
+            continue
+        rvalue = ratings[key] / (1000 if scale else 1)
+        ws.write_string(row, c.requirement, req, b.f_text)
+        if target is not None:
+            w.write_target(ws, row, c.target, target)
+        shown = define or formula.lstrip("=")
+        ws.write_string(row, c.component, f"{label}  [{shown}]", b.f_text)
+        b.formula(ws, row, c.required, formula, value, b.f_output)
+        if define:
+            b.define(define, SHEET_REQ, row, c.required, unit=unit)
+        ws.write_string(row, c.unit, unit, b.f_text)
+        _verdict(w, row, f"continuous_{stem}", rating, rvalue, value, key.replace("_", " ") + " (datasheet)")
+        row += 1
+    if "peak_duration" in ratings and "continuous_power" in ratings:
+        t = duty.time_above_continuous_power
+        ws.write_string(row, c.requirement, "0-60 mph time", b.f_text)
+        w.write_target(ws, row, c.target, w.typed_target("requirements_zero_to_sixty"))
+        ws.write_string(row, c.component, "Time of the 0-60 mph run above the continuous power (Python, from the "
+                        "trace)  [zero_to_sixty_time_above_continuous_power]", b.f_text)
+        ws.write_number(row, c.required, t, b.f_python)
+        b.define("zero_to_sixty_time_above_continuous_power", SHEET_REQ, row, c.required, unit="s")
+        ws.write_string(row, c.unit, "s", b.f_text)
+        _verdict(w, row, "continuous_zero_to_sixty_peak_time",
+                 _rating_sum(si, "peak_duration").replace("+", ",").replace("=(", "=MIN("), ratings["peak_duration"],
+                 t, "peak duration (datasheet; the shortest of the motors')", stale=True)
+        row += 1
+    return row
+
+
+def _verdict(w, row, name, cand_formula, cand_value, value, how, stale=False):
+    """Candidate (the rating), margin = rating - demand and PASS/FAIL ``req_status_<name>`` of one
+    continuous-duty row (``stale``: the demand is Python-computed)."""
+    b, ws, c = w.b, w.ws_req, REQUIREMENTS
+    b.formula(ws, row, c.candidate, cand_formula, cand_value, b.f_formula)
+    n, c_ref, m_ref = cell(row, c.required), cell(row, c.candidate), cell(row, c.margin)
+    b.formula(ws, row, c.margin, f"={c_ref}-{n}", cand_value - value, b.f_formula)
+    verdict = f'IF({m_ref}>=0,"PASS","FAIL")'
+    status = f'=IF(dynamic_results_stale,"STALE",{verdict})' if stale else "=" + verdict
+    svalue = "PASS" if cand_value - value >= 0 else "FAIL"
+    b.formula(ws, row, c.status, status, svalue, b.f_check)
+    b.define(f"req_status_{name}", SHEET_REQ, row, c.status, unit="PASS/FAIL/STALE")
+    w.r[f"req_status_{name}"] = svalue
+    b.colour_status(ws, row, c.status)
+    ws.write_string(row, c.candidate_is, how, b.f_name)

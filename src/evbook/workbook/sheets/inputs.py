@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from xlsxwriter.utility import xl_rowcol_to_cell
 
-from ...io.inputs import AXLE_GEAR_KEYS, BlockField, InputItem, MotorCurve, describe_bounds
+from ...io.inputs import AXLE_GEAR_KEYS, RATING_KEYS, BlockField, InputItem, MotorCurve, describe_bounds
 from ..layout import EFFICIENCY_TABLE, INPUTS, MOTOR_TABLE
 from ..layout import SHEET_INPUTS
 from .dynamic import write_motor_inputs
@@ -81,6 +81,7 @@ def write_inputs(w):
         row += 1
     row = write_powertrain_inputs(w, row)
     if w.inputs.motor is not None:
+        row = _rating_rows(w, row, "motor")
         row = write_motor_inputs(w, row)
     if w.inputs.studies is not None:
         row = write_definitions(w, row)
@@ -125,6 +126,20 @@ def motor_blocks(inputs) -> list:
     return []
 
 
+def _rating_rows(w, row: int, block: str) -> int:
+    """The duty ratings of the paper's table motor (``motor.continuous_power`` ...), as input rows above its table."""
+    items = w.inputs.block_items(block)
+    keys = [k for k in RATING_KEYS if k in items]
+    if not keys:
+        return row
+    w.ws_inputs.write_string(row, 0, f"{block}: duty ratings (datasheet)", w.b.f_subtitle)
+    row += 1
+    for key in keys:
+        _input_row(w, row, items[key])
+        row += 1
+    return row + 1
+
+
 def write_powertrain_inputs(w, row: int) -> int:
     """The motor blocks and the acceleration targets as input rows (value, unit, SI under its defined name)."""
     b, ws, inp = w.b, w.ws_inputs, w.inputs
@@ -141,10 +156,11 @@ def write_powertrain_inputs(w, row: int) -> int:
             rows = ws.write_text_block(row, 0, motor.description, b.f_wrap, width=100, last_col=MOTOR_TABLE.efficiency)
             b.define(f"{block}_description", SHEET_INPUTS, row, 0, unit="text")
             row += rows
-        for key in ("peak_torque", "peak_power", "max_speed", "efficiency") + AXLE_GEAR_KEYS:
+        for key in ("peak_torque", "peak_power", "max_speed", "efficiency") + AXLE_GEAR_KEYS + RATING_KEYS:
             if key in items:
                 _input_row(w, row, items[key])
-                extra.append((SHEET_INPUTS, row, INPUTS.value))
+                if key not in RATING_KEYS:         # the ratings are live: the continuous-duty margins read them
+                    extra.append((SHEET_INPUTS, row, INPUTS.value))
                 row += 1
         if table:
             row = write_motor_inputs(w, row, motor, block)

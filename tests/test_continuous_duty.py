@@ -1,0 +1,151 @@
+"""Continuous duty: the motors' continuous (S1) ratings and peak duration against the demands that last.
+
+Expected values are hand calculations written here (eqs. 1-4 at the cruise and the grade speed), a closed form
+for the time above a level, and the tests' own Dormand-Prince integration of the 0-60 run (tests/_time_oracle.py).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from _time_oracle import simulate_zero_to_sixty
+from _xlsx import named_values
+from evbook.cli import main
+from evbook.io.loader import load
+from evbook.physics import derive
+from evbook.workbook.build import build_workbook
+from vehicles import template_data, write_yaml
+
+RATINGS = {"continuous_power": "41 kW", "continuous_torque": "150 N*m", "peak_duration": "60 s"}
+
+
+def _rated(tmp_path, name="rated", **motor):
+    data = template_data()
+    data["motor"].update(motor or RATINGS)
+    return write_yaml(tmp_path / f"{name}.yaml", data)
+
+
+def _demand_by_hand(si, speed, grade):
+    """Eqs. 1-4: P = (f_r m g + m g sin(theta) + 1/2 rho C_D A V^2) V [W] and T = P r / (V G) [N*m]."""
+    m = si["vehicle_mass"] + si["battery_mass"]
+    g = si["environment_gravity"]
+    force = (si["vehicle_rolling_resistance_coefficient"] * m * g + m * g * math.sin(grade)
+             + 0.5 * si["environment_air_density"] * speed ** 2 * si["vehicle_drag_coefficient"]
+             * si["vehicle_frontal_area"])
+    power = force * speed
+    return power, power * si["vehicle_wheel_radius"] / (speed * si["drivetrain_gear_ratio"])
+
+
+def test_time_above_a_level_of_a_piecewise_linear_signal():
+    t, x = [0.0, 1.0, 2.0, 3.0], [0.0, 2.0, 2.0, 0.0]
+    assert derive.time_above(t, x, 1.0) == pytest.approx(2.0, abs=1e-15)     # from t = 0.5 to t = 2.5
+    assert derive.time_above(t, x, 3.0) == 0.0
+    assert derive.time_above(t, x, -1.0) == pytest.approx(3.0, abs=1e-15)
+    assert derive.time_above([0.0, 4.0], [4.0, 0.0], 1.0) == pytest.approx(3.0, abs=1e-15)
+
+
+@pytest.fixture(scope="module")
+def rated_book(tmp_path_factory):
+    root = tmp_path_factory.mktemp("duty")
+    y = _rated(root)
+    x = root / "rated.xlsx"
+    build_workbook(y, x)
+    return y, x
+
+
+def test_demands_and_verdicts_by_hand(rated_book):
+    y, x = rated_book
+    si = load(y).si
+    v = named_values(x)
+    cruise_p, cruise_t = _demand_by_hand(si, si["requirements_cruise_speed"], si["environment_grade"])
+    grade_p, grade_t = _demand_by_hand(si, si["requirements_grade_speed"], si["requirements_grade"])
+    assert v["cruise_motor_power"] == pytest.approx(cruise_p / 1000, rel=1e-9)
+    assert v["rated_motor_torque"] == pytest.approx(cruise_t, rel=1e-9)
+    assert v["grade_motor_power"] == pytest.approx(grade_p / 1000, rel=1e-9)
+    assert v["grade_motor_torque"] == pytest.approx(grade_t, rel=1e-9)
+    expect = {"cruise_power": cruise_p <= 41e3, "cruise_torque": cruise_t <= 150.0,
+              "grade_power": grade_p <= 41e3, "grade_torque": grade_t <= 150.0}
+    for stem, ok in expect.items():
+        assert v[f"req_status_continuous_{stem}"] == ("PASS" if ok else "FAIL"), stem
+    # the F-150 needs ~51 kW to hold 80 mph: the 41 kW continuous rating does not hold it
+    assert v["req_status_continuous_cruise_power"] == "FAIL"
+    for cycle in ("udds", "hwfet", "us06", "wltc_3b"):
+        assert v[f"req_status_continuous_cycle_{cycle}_rms_torque"] == (
+            "PASS" if v[f"cycle_{cycle}_rms_torque"] <= 150.0 else "FAIL")
+
+
+def test_time_above_continuous_power_in_the_0_60_run_against_an_independent_integration(rated_book):
+    y, x = rated_book
+    inp = load(y)
+    ref = simulate_zero_to_sixty(inp.si, inp.motor, rtol=1e-10, atol=1e-10).trace(dt=1e-3)
+    dt = np.diff(ref.time)
+    above = float(np.sum(dt[(ref.motor_power[:-1] > 41e3) & (ref.motor_power[1:] > 41e3)]))
+    value = named_values(x)["zero_to_sixty_time_above_continuous_power"]
+    assert abs(value - above) < 2e-3                  # the rectangle rule at 1 ms against the 0.05 s trace
+    assert 0 < value < named_values(x)["zero_to_sixty_time"]
+    assert named_values(x)["req_status_continuous_zero_to_sixty_peak_time"] == ("PASS" if value <= 60 else "FAIL")
+
+
+@pytest.mark.parametrize("factor, verdict", [(1 - 1e-6, "FAIL"), (1 + 1e-6, "PASS")])
+def test_a_rating_just_below_the_cruise_demand_fails_and_just_above_passes(tmp_path, factor, verdict):
+    si = load(_rated(tmp_path, "probe")).si
+    cruise_p, _ = _demand_by_hand(si, si["requirements_cruise_speed"], si["environment_grade"])
+    y = _rated(tmp_path, "edge", continuous_power=f"{cruise_p * factor / 1000:.9f} kW")
+    x = tmp_path / "edge.xlsx"
+    build_workbook(y, x)
+    assert named_values(x)["req_status_continuous_cruise_power"] == verdict
+
+
+def test_the_ratings_are_input_cells_that_round_trip(rated_book, tmp_path):
+    _, x = rated_book
+    out = tmp_path / "again.xlsx"
+    result = CliRunner().invoke(main, ["build", "--from", str(x), "-o", str(out)])
+    assert result.exit_code == 0, result.output
+    again = named_values(out)
+    assert again["motor_continuous_power"] == 41e3 and again["motor_peak_duration"] == 60.0
+    result = CliRunner().invoke(main, ["export", str(x)])
+    assert result.exit_code == 0, result.output
+    assert "continuous_power: 41 kW" in result.output and "peak_duration: 60 s" in result.output
+
+
+def test_no_rating_no_continuous_rows(template_book):
+    assert not [n for n in named_values(template_book) if "continuous" in n]
+
+
+@pytest.mark.parametrize("block, message", [
+    ({"continuous_power": "200 kW"}, "motor.continuous_power: must not exceed peak_power"),
+    ({"continuous_torque": "-5 N*m"}, "motor.continuous_torque"),
+    ({"continous_power": "40 kW"}, "did you mean 'continuous_power'"),
+])
+def test_bad_ratings_are_one_line(tmp_path, block, message):
+    data = template_data()
+    data["motor"] = {"description": "datasheet motor", "peak_torque": "350 N*m", "peak_power": "128 kW",
+                     "max_speed": "12000 rpm", "efficiency": 0.9, **block}
+    y = write_yaml(tmp_path / "bad.yaml", data)
+    result = CliRunner().invoke(main, ["build", str(y), "-o", str(tmp_path / "bad.xlsx")])
+    assert result.exit_code == 2
+    assert message in result.output and len(result.output.strip().splitlines()) == 1, result.output
+    assert "Traceback" not in result.output
+
+
+def test_an_awd_vehicle_gives_every_motors_rating_or_none(tmp_path):
+    data = template_data()
+    motor = {"description": "datasheet motor", "peak_torque": "350 N*m", "peak_power": "128 kW",
+             "max_speed": "12000 rpm", "efficiency": 0.9}
+    del data["motor"]
+    data["vehicle"]["driven_axle"] = "all"
+    data["front_motor"], data["rear_motor"] = dict(motor, continuous_power="60 kW"), dict(motor)
+    y = write_yaml(tmp_path / "awd.yaml", data)
+    result = CliRunner().invoke(main, ["build", str(y), "-o", str(tmp_path / "awd.xlsx")])
+    assert result.exit_code == 2 and "rear_motor.continuous_power: missing" in result.output, result.output
+    data["rear_motor"]["continuous_power"] = "70 kW"
+    build_workbook(write_yaml(tmp_path / "awd.yaml", data), tmp_path / "awd.xlsx")
+    v = named_values(tmp_path / "awd.xlsx")
+    si = load(tmp_path / "awd.yaml").si
+    cruise_p, _ = _demand_by_hand(si, si["requirements_cruise_speed"], si["environment_grade"])
+    # the two motors' ratings hold the cruise together: 60 + 70 kW against ~51 kW
+    assert v["req_status_continuous_cruise_power"] == ("PASS" if cruise_p <= 130e3 else "FAIL") == "PASS"
