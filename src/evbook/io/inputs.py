@@ -60,6 +60,10 @@ FRACTION = dict(lower=0.0, lower_open=True, upper=1.0, upper_open=False)
 GRADE = dict(lower=-math.pi / 2, lower_open=True, upper=math.pi / 2, upper_open=True)
 P = "Paper"
 
+#: Source of the towing inputs: beyond the paper (a pickup's buyers ask first whether it still tows); the road load
+#: is the paper's eqs. 1-3 with the trailer's mass and frontal area added.
+TOWING = "Beyond the paper: towing (eqs. 1-4, 11 with the trailer)"
+
 FIELDS: tuple[Field, ...] = (
     # -- vehicle ---------------------------------------------------------
     Field(("vehicle", "mass"), "Vehicle mass without battery (with motor, without engine and transmission)",
@@ -159,6 +163,19 @@ FIELDS: tuple[Field, ...] = (
     Field(("requirements", "grade"), "Grade to hold at the gradeability speed", "theta_g", "angle",
           "Beyond the paper", "Steepest grade the vehicle must hold at requirements.grade_speed (angle or %)",
           required=False, default="6 %", **GRADE),
+    # -- requirements.towing (optional, all keys or none): a trailer at a speed and grade ------------
+    Field(("requirements", "towing", "trailer_mass"), "Towing: trailer mass", "W_t", "mass", TOWING,
+          "Mass of the loaded trailer (its rolling resistance is taken at the vehicle's f_r)", required=False,
+          **POS),
+    Field(("requirements", "towing", "frontal_area_increment"), "Towing: frontal area the trailer adds", "dA",
+          "area", TOWING, "Frontal area added to the vehicle's (at the vehicle's C_D; 0 for a trailer hidden in "
+          "its wake)", required=False, lower=0.0, lower_open=False),
+    Field(("requirements", "towing", "speed"), "Towing: speed to hold", "V_t", "speed", TOWING,
+          "Steady speed the vehicle must hold with the trailer", required=False, **POS),
+    Field(("requirements", "towing", "grade"), "Towing: grade to hold at that speed", "theta_t", "angle", TOWING,
+          "Grade the vehicle must climb at the towing speed with the trailer", required=False, **GRADE),
+    Field(("requirements", "towing", "range"), "Towing: range required", "d_t", "length", TOWING,
+          "Distance on one charge with the trailer at the towing speed, on the trip's average grade", required=False, **POS),
 )
 
 #: Default values of the studies section (sweeps behind the paper's figures).

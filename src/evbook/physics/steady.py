@@ -28,6 +28,7 @@ import numpy as np
 
 from ..io.units import J_PER_KWH
 from . import coastdown, energy, roadload
+from .towing import towing
 
 
 
@@ -40,7 +41,7 @@ RANGE_RESULTS = frozenset((
     "range_required_specific_energy", "cand_energy", "margin_energy", "status_energy", "target_range_km",
     "margin_max_distance", "status_max_distance", "margin_distance_bound", "status_distance_bound",
     "cand_battery_mass", "margin_battery_mass", "status_battery_mass", "cand_specific_energy",
-    "margin_specific_energy", "status_specific_energy",
+    "margin_specific_energy", "status_specific_energy", "towing_range",
 ))
 
 #: Stand-ins for the range inputs of a dynamics-only study: the other results are computed by the same lines
@@ -130,6 +131,10 @@ def steady_state(si: dict) -> dict:
     o["range_required_specific_energy"] = r["required_specific_energy"] / 1e6
     r.update(o)
     r.update(_requirement_checks(si, r))
+    if si.get("requirements_towing_speed") is not None:          # requirements.towing: the trailer, eqs. 1-4, 11
+        t = towing(si)
+        r.update(towing_road_load=t.road_load, towing_motor_power=t.motor_power / 1000.0,
+                 towing_battery_power=t.battery_power / 1000.0, towing_range=t.range / 1000.0)
     return r
 
 

@@ -176,7 +176,7 @@ def _supplier_block(w, row):
     return row
 
 
-def _rating_sum(si, key, scale=""):
+def rating_sum(si, key, scale=""):
     """Live sum of the motors' ``key`` ratings (``motor_continuous_power``, ...), or None when none is given."""
     names = [f"{b}_{key}" for b in MOTOR_BLOCK_NAMES if si.get(f"{b}_{key}") is not None]
     return None if not names else f"=({'+'.join(names)}){scale}"
@@ -226,7 +226,7 @@ def _continuous_block(w, row):
                             f"RMS motor torque over the cycle (Cycles sheet: cycle_{name}_rms_torque)",
                             (f"=cycle_{name}_rms_torque", r.result.rms_torque), "N*m", "continuous_torque", ""))
     for req, target, stem, define, label, (formula, value), unit, key, scale in demands:
-        rating = _rating_sum(si, key, scale)
+        rating = rating_sum(si, key, scale)
         if rating is None:
             continue
         rvalue = ratings[key] / (1000 if scale else 1)
@@ -251,7 +251,7 @@ def _continuous_block(w, row):
         b.define("zero_to_sixty_time_above_continuous_power", SHEET_REQ, row, c.required, unit="s")
         ws.write_string(row, c.unit, "s", b.f_text)
         _verdict(w, row, "continuous_zero_to_sixty_peak_time",
-                 _rating_sum(si, "peak_duration").replace("+", ",").replace("=(", "=MIN("), ratings["peak_duration"],
+                 rating_sum(si, "peak_duration").replace("+", ",").replace("=(", "=MIN("), ratings["peak_duration"],
                  t, "peak duration (datasheet; the shortest of the motors')", stale=True)
         row += 1
     return row

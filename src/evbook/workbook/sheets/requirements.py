@@ -16,6 +16,7 @@ from ..cell_values import NOT_AVAILABLE, status_text
 from ..layout import REQUIREMENTS, SHEET_REQ
 from .acceleration import write_acceleration
 from .derived import write_derived
+from .towing import write_towing
 from ..formula_meaning import constant
 
 # ---------------------------------------------------------------------------
@@ -156,6 +157,7 @@ def write_requirements(w):
         row = write_derived(w, row)
     if w.acceleration is not None:
         row = write_acceleration(w, row)
+    row = write_towing(w, row)
     w.req_end_row = row + 1
 
 

@@ -129,7 +129,11 @@ def write_summary(w):
     if w.derived is not None:
         for axle in (None, *w.derived.axle_gear_ratios):
             row = _gear_window_row(w, row, axle)
-        row = _continuous_duty_row(w, row)
+        row = _verdicts_row(w, row, "continuous_", "Continuous duty: the motors' continuous ratings against the "
+                            "cruise, the grade, the cycles' RMS torque, the 0-60 mph run's time above continuous "
+                            "power", "motor datasheet ratings (Requirements sheet: continuous duty)")
+    row = _verdicts_row(w, row, "towing_", "Towing: motor and battery power, range with the trailer",
+                        "requirements.towing (Requirements sheet: towing)")
     # vehicle-level results against the vehicle requirements
     if not w.inputs.has_range:
         ws.write_string(row, 0, f"Driving range: {NO_RANGE_WORDS}", b.f_name)
@@ -206,44 +210,22 @@ def _gear_window_row(w, row, axle):
     return row + 1
 
 
-def _continuous_duty_row(w, row):
-    """The continuous-duty verdicts of the Requirements sheet in one line (when a motor gives a rating)."""
+def _verdicts_row(w, row, prefix, label, setby):
+    """The verdicts ``req_status_<prefix>*`` of a Requirements block in one Summary line (none: no line)."""
     b, ws, r = w.b, w.ws_summary, w.r
-    names = [n for n in r if n.startswith("req_status_continuous_")]
+    names = [n for n in r if n.startswith(f"req_status_{prefix}")]
     if not names:
         return row
     st = [r[n] for n in names]
-    failing = [n.removeprefix("req_status_continuous_").replace("_", " ") for n in names if r[n] == "FAIL"]
+    failing = [n for n in names if r[n] == "FAIL"]
     cached = "STALE" if "STALE" in st else "PASS" if all(x == "PASS" for x in st) else "FAIL"
-    ws.write_string(row, 0, "Continuous duty: the motors' continuous ratings against the cruise, the grade, the "
-                            "cycles' RMS torque, the 0-60 mph run's time above continuous power", b.f_text)
+    ws.write_string(row, 0, label, b.f_text)
     count = "+".join(f'({n}="FAIL")' for n in names)
     b.formula(ws, row, 1, f'=({count})&" of {len(names)} FAIL"', f"{len(failing)} of {len(names)} FAIL",
               b.f_formula_gen)
-    b.formula(ws, row, 5, f'=IF(OR({s_lo}="STALE",{s_hi}="STALE"),"STALE",IF(AND({s_lo}="PASS",{s_hi}="PASS"),'
-                          f'"PASS",IF(AND({s_lo}="n/a",{s_hi}="n/a"),"n/a","FAIL")))', cached, b.f_check)
-    b.colour_status(ws, row, 5)
-    ws.write_string(row, 6, "0-60 mph time, maximum cruise speed", b.f_name)
-    return row + 1
-
-
-def _continuous_duty_row(w, row):
-    """The continuous-duty verdicts of the Requirements sheet in one line (when a motor gives a rating)."""
-    b, ws, r = w.b, w.ws_summary, w.r
-    names = [n for n in r if n.startswith("req_status_continuous_")]
-    if not names:
-        return row
-    st = [r[n] for n in names]
-    failing = [n.removeprefix("req_status_continuous_").replace("_", " ") for n in names if r[n] == "FAIL"]
-    cached = "STALE" if "STALE" in st else "PASS" if all(x == "PASS" for x in st) else "FAIL"
-    ws.write_string(row, 0, "Continuous duty: the motors' continuous ratings against the cruise, the grade, the "
-                            "cycles' RMS torque, the 0-60 mph run's time above continuous power", b.f_text)
-    b.formula(ws, row, 1, "=" + "&\", \"&".join(f'IF({n}="FAIL","{n.removeprefix("req_status_continuous_")}","")'
-                                                 for n in names), ", ".join(
-        n.removeprefix("req_status_continuous_") if r[n] == "FAIL" else "" for n in names), b.f_formula_gen)
     b.formula(ws, row, 5, f'=IF(OR({",".join(f"{n}=" + chr(34) + "STALE" + chr(34) for n in names)}),"STALE",'
                           f'IF(AND({",".join(f"{n}=" + chr(34) + "PASS" + chr(34) for n in names)}),"PASS","FAIL"))',
               cached, b.f_check)
     b.colour_status(ws, row, 5)
-    ws.write_string(row, 6, "motor datasheet ratings (Requirements sheet: continuous duty)", b.f_name)
+    ws.write_string(row, 6, setby, b.f_name)
     return row + 1
