@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/evbook.schema.json
 # Chevrolet Bolt EV (2017-2019, 60 kWh): a front-drive compact car with its motor from the datasheet.
 # Sources (published figures; everything else is marked "assumption"):
 #  [GM]   GM / Chevrolet Bolt EV press material (2016), as reported by carsession.com and chargedevs.com:

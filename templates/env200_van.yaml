@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/evbook.schema.json
 # Nissan e-NV200 panel van, 40 kWh (2018): a light van, front drive, speed-limited.
 # Sources (published figures; everything else is marked "assumption"):
 #  [M1]   motor1.com (fr), "Nissan e-NV200 autonomie" (2018), from Nissan's announcement: motor 80 kW

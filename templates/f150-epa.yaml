@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/evbook.schema.json
 # Ford F-150 battery-electric conversion with the MEASURED road load of the donor:
 # the paper's F-150 (templates/f150.yaml) with its estimated C_D = 0.45 and
 # f_r = 0.015 replaced by the coastdown coefficients of the EPA test car list

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/evbook.schema.json
 # Ford F-150 battery-electric conversion: the vehicle of the paper
 # "Requirement Development for Electrical Vehicles Using Simulation Tools".
 # Every dimensional value is "<number> <unit>" (any unit pint knows);

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/evbook.schema.json
 # Hyundai Ioniq 5 AWD, 77.4 kWh (US model year 2022): an all-wheel-drive car, one motor per axle.
 # Sources (published figures; everything else is marked "assumption"):
 #  [HMC]  Hyundai Ioniq 5 press material (2021): front motor 74 kW / 255 N*m, rear motor 165 kW /

@@ -209,5 +209,18 @@ def donor(text: tuple, year: int, pick: int | None):
     click.echo(out, nl=False)
 
 
+@main.command()
+def schema():
+    """Print the JSON Schema (draft 2020-12) of the input file, for editors.
+
+    Point an editor's YAML support at it with a first line
+    '# yaml-language-server: $schema=PATH' in the vehicle file (the templates
+    point at docs/evbook.schema.json, which equals this output).
+    """
+    from .io.schema import schema_text
+
+    click.echo(schema_text(), nl=False)
+
+
 if __name__ == "__main__":  # pragma: no cover
     main()
