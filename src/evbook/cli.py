@@ -210,6 +210,37 @@ def donor(text: tuple, year: int, pick: int | None):
 
 
 @main.command()
+@click.option("--donor", "donor_text", required=True,
+              help='Words of the donor in the EPA test car list, as for evbook donor, e.g. "toyota tacoma 2wd 4250".')
+@click.option("--pick", type=int, default=None, help="Configuration N of evbook donor's table, when several match.")
+@click.option("--year", type=int, default=2022, show_default=True, help="Model year of the EPA test car list.")
+@click.option("--name", default=None, help="The vehicle's name (default: the donor's make and model).")
+@click.option("-o", "--output", type=click.Path(dir_okay=False, path_type=Path), required=True,
+              help="Vehicle file to write (.yaml or .yml).")
+@click.option("--force", is_flag=True, help="Replace an existing file.")
+def new(donor_text: str, pick: int | None, year: int, name: str | None, output: Path, force: bool):
+    """Write a complete, commented vehicle file for a donor vehicle.
+
+    The donor's measured road load and test weight come from the EPA test car
+    list; every other value starts from the paper's F-150 and is marked
+    ASSUMPTION. evbook build works on the file at once.
+    """
+    from .io.newfile import choose, schema_reference, vehicle_text
+    from .io.safefile import write_text_file
+
+    try:
+        if output.suffix.lower() not in (".yaml", ".yml"):
+            raise EvbookError(f"output {output}: a vehicle file must end in .yaml or .yml")
+        conf = choose(donor_text, year=year, pick=pick)
+        text = vehicle_text(conf, year=year, schema=schema_reference(output), name=name)
+        write_text_file(text, output, force=force)
+    except EvbookError as exc:
+        _fail(exc)
+    click.echo(f"wrote {output}: {conf.make} {conf.model}, {conf.drive}, {conf.test_weight_lb:g} lb test weight; "
+               f"values marked ASSUMPTION are the paper's F-150 until measured")
+
+
+@main.command()
 def schema():
     """Print the JSON Schema (draft 2020-12) of the input file, for editors.
 
