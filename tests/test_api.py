@@ -1,4 +1,4 @@
-"""The public API (import evbook): the README example runs, docstrings give units, typed results."""
+"""The public API (import evbook): the example of docs/python-api.md runs, docstrings give units, typed results."""
 
 from __future__ import annotations
 
@@ -19,11 +19,11 @@ ROOT = Path(__file__).resolve().parents[1]
 
 
 def _readme_example() -> str:
-    text = (ROOT / "README.md").read_text(encoding="utf-8")
-    return re.search(r"## Use from Python.*?```python\n(.*?)```", text, re.S).group(1)
+    text = (ROOT / "docs" / "python-api.md").read_text(encoding="utf-8")
+    return re.search(r"# Use from Python.*?```python\n(.*?)```", text, re.S).group(1)
 
 
-def test_readme_example_runs_and_prints_the_papers_figures():
+def test_python_api_example_runs_and_prints_the_papers_figures():
     out = subprocess.run([sys.executable, "-c", _readme_example()], cwd=ROOT, capture_output=True, text=True,
                          timeout=300)
     assert out.returncode == 0, out.stderr

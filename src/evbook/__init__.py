@@ -5,7 +5,7 @@ Simulation Tools" (the paper in ``shared/seed``): steady-state road-load and
 energy models (equations 1-16) and a dynamic 0-60 mph model (equations 17-23)
 that translate vehicle-level requirements into motor and battery requirements.
 
-Use from Python (see README, "Use from Python")::
+Use from Python (see docs/python-api.md)::
 
     import evbook
     inputs = evbook.load("templates/f150.yaml")

@@ -57,7 +57,7 @@ class _OneLineGroup(click.Group):
             sys.exit(2)
         except MemoryError:
             click.echo("evbook: error: out of memory (the input is beyond what this machine can hold; see the "
-                       "limits in the README)", err=True)
+                       "limits in docs/limits.md)", err=True)
             sys.exit(2)
         sys.exit(rv if isinstance(rv, int) else 0)
 
@@ -77,7 +77,7 @@ def main():
 @click.option("--force", is_flag=True,
               help="Replace an existing workbook whose inputs differ, keeping it as <name>.backup.xlsx.")
 @click.option("--no-limit", is_flag=True,
-              help="Run studies beyond the stated limits of points and estimated time (see README, Limits).")
+              help="Run studies beyond the stated limits of points and estimated time (see docs/limits.md).")
 def build(input_file: Path | None, from_book: Path | None, output: Path | None, force: bool, no_limit: bool):
     """Build the requirements workbook from a vehicle file (YAML) or an edited workbook."""
     from .workbook.build import build_workbook
@@ -251,6 +251,23 @@ def schema():
     from .io.schema import schema_text
 
     click.echo(schema_text(), nl=False)
+
+
+@main.command(hidden=True)
+@click.option("--write", is_flag=True, help="Rewrite the pages (default: list those that differ, exit 1 if any).")
+def reference(write: bool):
+    """Regenerate the reference pages of docs/ (input keys, output names, command line) from the code."""
+    from .reference import ROOT, pages, write_pages
+
+    if write:
+        for path in write_pages(main):
+            click.echo(f"wrote {path}")
+        return
+    stale = [rel for rel, text in pages(main).items()
+             if not (ROOT / rel).is_file() or (ROOT / rel).read_text(encoding="utf-8") != text]
+    for rel in stale:
+        click.echo(f"{rel} differs from the code; regenerate: python -m evbook reference --write")
+    sys.exit(1 if stale else 0)
 
 
 if __name__ == "__main__":  # pragma: no cover

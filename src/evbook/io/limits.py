@@ -1,6 +1,6 @@
 """Stated limits on what evbook reads and writes, enforced before any work starts.
 
-Every limit here is listed in the README. A refusal is one line naming the
+Every limit here is listed in docs/limits.md. A refusal is one line naming the
 limit and the key (input file) or the part (workbook); nothing is truncated.
 
 Input files (YAML)

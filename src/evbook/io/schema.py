@@ -63,7 +63,8 @@ EXAMPLE_UNITS = {
 def _dimension_words(dimension: str) -> str:
     if dimension == "angle":
         return "an angle (deg, rad) or a slope in percent (6 %, converted with atan)"
-    return f"a {dimension.replace('_', ' ')} (any unit pint knows, e.g. {', '.join(EXAMPLE_UNITS[dimension])})"
+    noun = dimension.replace("_", " ")
+    return f"{'an' if noun[0] in 'aeiou' else 'a'} {noun} (any unit pint knows, e.g. {', '.join(EXAMPLE_UNITS[dimension])})"
 
 
 #: Words for the nested blocks of scalar inputs.
@@ -159,7 +160,7 @@ def _motor_forms(block: str, axle: bool, listed: bool = False) -> dict:
     description = {"type": "string", "maxLength": MAX_DESCRIPTION_CHARS,
                    "description": "What the motor is and where its data come from (text)"}
     table = {
-        "title": "motor table (the paper's form)", "type": "object", "additionalProperties": False,
+        "title": "motor table (the paper's form)", "x-form": "table form", "type": "object", "additionalProperties": False,
         "properties": {
             **extra,
             "description": description,
@@ -191,7 +192,8 @@ def _motor_forms(block: str, axle: bool, listed: bool = False) -> dict:
                                                        {"type": "number", "exclusiveMinimum": 0, "maximum": 1}]}}],
                   "examples": [0.92, [["0 rpm", 0.85], ["6000 rpm", 0.94]]], "x-dimension": "number"}
     datasheet = {
-        "title": "motor datasheet: T = min(T_peak, P_peak / omega) up to max_speed", "type": "object",
+        "title": "motor datasheet: T = min(T_peak, P_peak / omega) up to max_speed", "x-form": "datasheet form",
+        "type": "object",
         "additionalProperties": False,
         "properties": {**extra, "description": description,
                        **{k: field_schema(sheet_fields[k]) for k in ("peak_torque", "peak_power", "max_speed")},

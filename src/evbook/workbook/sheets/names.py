@@ -17,7 +17,7 @@ def write_names(w):
     ws.set_column("B:B", 30)
     ws.set_column("C:C", 14)
     ws.write_string(3, 0, "Every defined name of this workbook (inputs: the SI cell; outputs: the contract names "
-                          "of the README). evbook diff shows these units.", b.f_name)
+                          "of evbook's docs/output-names.md). evbook diff shows these units.", b.f_name)
     for col, h in zip((NAMES.name, NAMES.ref, NAMES.unit), ["Defined name", "Refers to", "Unit"]):
         ws.write_string(NAMES.header_row, col, h, b.f_header)
     for i, name in enumerate(sorted(b.names)):

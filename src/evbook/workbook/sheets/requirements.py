@@ -1,6 +1,6 @@
 """The Requirements sheet: vehicle requirements -> component requirements, the candidate, margin and PASS/FAIL.
 
-The output names (the contract of the README) are defined here; the derived requirements and the acceleration targets follow (:mod:`.derived`, :mod:`.acceleration`). Columns: :data:`evbook.workbook.layout.REQUIREMENTS`.
+The output names (the contract of docs/output-names.md) are defined here; the derived requirements and the acceleration targets follow (:mod:`.derived`, :mod:`.acceleration`). Columns: :data:`evbook.workbook.layout.REQUIREMENTS`.
 """
 
 from __future__ import annotations
