@@ -8,7 +8,8 @@ text (``pdftotext``) and writes them as PNG with ``pdftoppm`` (poppler-utils) un
 - ``fig<N>.png``: the page that holds each of the paper's figures (Sweeps: Figs. 2-4; Trace: Fig. 8;
   Dynamic: Fig. 9); figures that share a page share its image (``fig2-3.png``).
 
-It also prints the pages of each sheet and the total, the figures the docs state about printing.
+It also prints the pages of each sheet, the total and each sheet's print scale: the figures the docs
+state about printing.
 Regenerated on purpose (the images are committed), not by the tests. Needs LibreOffice (``soffice``)
 and poppler-utils.
 """
@@ -28,7 +29,10 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "src"))
 
 from evbook.verify.engines import LIBREOFFICE_RECALC_XCU, find_soffice  # noqa: E402
+from evbook.io.loader import load  # noqa: E402
+from evbook.model.pipeline import compute_models  # noqa: E402
 from evbook.workbook import layout  # noqa: E402
+from evbook.workbook.writer import render  # noqa: E402
 from evbook.workbook.build import build_workbook  # noqa: E402
 
 SHEETS = {v for k, v in vars(layout).items() if k.startswith("SHEET_") and isinstance(v, str)}
@@ -70,6 +74,14 @@ def sheet_of(page: str) -> str:
     return m.group(1) if m else "?"
 
 
+def print_report() -> dict:
+    """``{sheet: {"scale", "breaks", "pages"}}``: what the page setup decided for the F-150 (its estimate)."""
+    inp = load(ROOT / "templates" / "f150.yaml")
+    m = compute_models(inp)
+    _, book = render(inp, m.results, m.dynamic, m.derived, m.studies, m.acceleration, m.cycles, package=False)
+    return book.print_report
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--dpi", type=int, default=110, help="resolution of the PNGs (default 110)")
@@ -91,6 +103,7 @@ def main(argv=None) -> int:
         for s in sheets:
             counts[s] = counts.get(s, 0) + 1
         print(f"F-150: {len(pages)} pages: " + ", ".join(f"{s} {n}" for s, n in counts.items()))
+        print("print scale [%] of each sheet: " + ", ".join(f"{s} {v['scale']}" for s, v in print_report().items()))
         by_page: dict = {}
         for name, (sheet, words) in IMAGES.items():
             hits = [i for i, (p, s) in enumerate(zip(pages, sheets), 1) if s == sheet and (words is None or words in p)]

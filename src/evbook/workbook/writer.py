@@ -158,6 +158,9 @@ class Writer:
             SHEET_NAMES: {"header_rows": (5, 5), "landscape": False},
             SHEET_TRACE: {"header_rows": (5, 5)},
         }
+        cycles = getattr(self, "cycles_print_extent", None)
+        if cycles:
+            out[SHEET_CYCLES] = {"header_rows": None, "last_row": cycles[0], "last_col": cycles[1]}
         summary = getattr(self, "summary_header", None)
         if summary:
             out[SHEET_SUMMARY] = {"header_rows": None}

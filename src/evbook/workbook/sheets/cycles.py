@@ -376,6 +376,8 @@ def write_cycles(w, res: CycleResults):
     ws.insert_chart(chart_row + 17 * ((n_cyc + 1) // 2), 0, bars)
     # print the tables and charts; the trace columns at the right are data
     ws.print_area(0, 0, chart_row + 17 * ((n_cyc + 1) // 2) + 17, data_col0 - 1)
+    # the page setup scales the printed part, not the data columns, to the page width
+    w.cycles_print_extent = (chart_row + 17 * ((n_cyc + 1) // 2) + 17, data_col0 - 1)
     return results_last
 
 
