@@ -5,8 +5,9 @@ formula on load, so the picture is what a person sees on opening the workbook), 
 text (``pdftotext``) and writes them as PNG with ``pdftoppm`` (poppler-utils) under ``docs/images/``:
 
 - ``summary.png``: the Summary page, the design review;
-- ``fig<N>.png``: the page that holds each of the paper's figures (Sweeps: Figs. 2-4; Trace: Fig. 8;
-  Dynamic: Fig. 9); figures that share a page share its image (``fig2-3.png``).
+- ``fig2.png`` ... ``fig9.png``: each of the paper's figures as printed (Sweeps: Figs. 2-4; Trace:
+  Fig. 8; Dynamic: Fig. 9), cropped from its page to the chart: found by its title's position
+  (``pdftotext -bbox``) and its printed size (the chart's size times the sheet's print scale).
 
 It also prints the pages of each sheet, the total and each sheet's print scale: the figures the docs
 state about printing.
@@ -74,12 +75,133 @@ def sheet_of(page: str) -> str:
     return m.group(1) if m else "?"
 
 
-def print_report() -> dict:
-    """``{sheet: {"scale", "breaks", "pages"}}``: what the page setup decided for the F-150 (its estimate)."""
+def laid_out_book():
+    """The F-150's laid-out Book (cells, charts, page setup), not packaged."""
     inp = load(ROOT / "templates" / "f150.yaml")
     m = compute_models(inp)
-    _, book = render(inp, m.results, m.dynamic, m.derived, m.studies, m.acceleration, m.cycles, package=False)
-    return book.print_report
+    return render(inp, m.results, m.dynamic, m.derived, m.studies, m.acceleration, m.cycles, package=False)[1]
+
+
+def figure_charts(book) -> dict:
+    """``{figure number: (sheet, chart width [pt], chart height [pt])}`` as printed, from the charts' titles
+    ``Fig. N: ...`` and each sheet's print scale (xlsxwriter sizes charts in pixels, 0.75 pt each)."""
+    out = {}
+    for ws in book.sheets:
+        scale = book.print_report[ws.name]["scale"] / 100
+        for _, _, chart, opt in ws.chart_boxes:
+            m = re.match(r"Fig\. (\d+):", chart.title.name or "")
+            if m and m.group(1) not in out:
+                out[m.group(1)] = (ws.name, chart.width * opt.get("x_scale", 1) * 0.75 * scale,
+                                   chart.height * opt.get("y_scale", 1) * 0.75 * scale)
+    return out
+
+
+def title_box(pdf: Path, page: int, figure: str):
+    """The printed title line ``Fig. N: ...`` of a chart on ``page``: (x centre, top) [pt], or None."""
+    xml = subprocess.run(["pdftotext", "-f", str(page), "-l", str(page), "-bbox", str(pdf), "-"],
+                         capture_output=True, text=True, check=True).stdout
+    words = [(float(a), float(b), float(c), w) for a, b, c, w in
+             re.findall(r'<word xMin="([\d.]+)" yMin="([\d.]+)" xMax="([\d.]+)" yMax="[\d.]+">([^<]*)</word>', xml)]
+    for i, (x0, y0, x1, w) in enumerate(words[:-1]):
+        if w == "Fig." and words[i + 1][3] == f"{figure}:":
+            line = [words[i]]
+            for nxt in words[i + 1:]:                  # the words of the title, left to right on its line
+                if abs(nxt[1] - y0) > 0.5 or nxt[0] - line[-1][2] > 6:
+                    break
+                line.append(nxt)
+            return (line[0][0] + line[-1][2]) / 2, y0
+    return None
+
+
+def _ppm(path: Path):
+    """A binary PPM (P6) image as a numpy array (height, width, 3)."""
+    import numpy as np
+
+    data = path.read_bytes()
+    fields, pos = [], 0
+    while len(fields) < 4:                          # magic, width, height, maxval, separated by whitespace
+        while data[pos:pos + 1].isspace():
+            pos += 1
+        end = pos
+        while not data[end:end + 1].isspace():
+            end += 1
+        fields.append(data[pos:end])
+        pos = end
+    width, height = int(fields[1]), int(fields[2])
+    return np.frombuffer(data[pos + 1:pos + 1 + width * height * 3], dtype=np.uint8).reshape(height, width, 3)
+
+
+def _longest_runs(mask, axis: int):
+    """The longest run of True along ``axis`` for every line of the other axis."""
+    import numpy as np
+
+    m = mask if axis == 0 else mask.T
+    best = np.zeros(m.shape[1], dtype=int)
+    run = np.zeros(m.shape[1], dtype=int)
+    for row in m:
+        run = np.where(row, run + 1, 0)
+        best = np.maximum(best, run)
+    return best
+
+
+def frame(pdf: Path, page: int, cx: float, top: float, w: float, h: float, dpi: int, tmp: Path):
+    """The chart's frame around its title at (cx, top) [pt], found in the rendered page: the outermost long
+    vertical lines left and right of the title, and the rows those lines' span fills. Returns the box
+    (x, y, width, height) in pixels at ``dpi``, or None."""
+    import numpy as np
+
+    px = dpi / 72
+    x0, y0 = max(0, (cx - 0.85 * w) * px), max(0, (top - 0.3 * h) * px)
+    ww, hh = 1.7 * w * px, 1.8 * h * px
+    stem = tmp / "window"
+    subprocess.run(["pdftoppm", "-r", str(dpi), "-f", str(page), "-l", str(page), "-singlefile", "-x", str(int(x0)),
+                    "-y", str(int(y0)), "-W", str(int(ww)), "-H", str(int(hh)), str(pdf), str(stem)], check=True)
+    img = _ppm(stem.with_suffix(".ppm"))
+    rgb = img.astype(int)
+    # grey ink: the frame, axes and text; a coloured fill (the purple-on-lilac of Python cells) is no frame
+    ink = (rgb.min(axis=2) < 235) & (rgb.max(axis=2) - rgb.min(axis=2) < 8)
+    vertical = _longest_runs(ink, 0)
+    centre = cx * px - x0
+    long_cols = np.nonzero(vertical >= 0.5 * h * px)[0]
+    # a line is a thin cluster of such columns (a filled block is a wide one)
+    cols, start = [], 0
+    for i in range(1, len(long_cols) + 1):
+        if i == len(long_cols) or long_cols[i] != long_cols[i - 1] + 1:
+            if long_cols[i - 1] - long_cols[start] < 6:
+                cols += list(long_cols[start:i])
+            start = i
+    cols = np.array(cols, dtype=int)
+    lefts, rights = cols[cols < centre - 0.3 * w * px], cols[cols > centre + 0.3 * w * px]
+    # the title is centred on the chart: the frame is the pair of lines most nearly symmetric about it
+    pairs = [(abs((a + b) / 2 - centre), int(a), int(b)) for a in lefts for b in rights if b - a >= 0.8 * w * px]
+    if not pairs:
+        return None
+    _, left, right = min(pairs)
+    rows = np.nonzero(ink[:, left:right + 1].mean(axis=1) >= 0.95)[0]
+    if len(rows) < 2:
+        return None
+    top_px, bottom_px = int(rows.min()), int(rows.max())
+    return int(x0) + left, int(y0) + top_px, right - left + 1, bottom_px - top_px + 1
+
+
+def crop_chart(pdf: Path, page: int, figure: str, size, out: Path, tmp: Path, width_px: int = 900) -> bool:
+    """Render just the chart of ``Fig. N`` on ``page`` as PNG, about ``width_px`` wide: found by its title
+    (``pdftotext -bbox``) and its frame, with the chart's size as printed as the first estimate."""
+    box = title_box(pdf, page, figure)
+    if box is None:
+        return False
+    cx, top = box
+    w, h = size[1], size[2]
+    dpi = max(72, round(width_px / (w / 72)))
+    found = frame(pdf, page, cx, top, w, h, dpi, tmp)
+    if found is None:
+        px = dpi / 72
+        found = (int((cx - w / 2) * px), int((top - 0.07 * h) * px), int(w * px), int(h * px))
+    x, y, bw, bh = found
+    subprocess.run(["pdftoppm", "-png", "-r", str(dpi), "-f", str(page), "-l", str(page), "-singlefile",
+                    "-x", str(x), "-y", str(y), "-W", str(bw), "-H", str(bh), str(pdf), str(out.with_suffix(""))],
+                   check=True)
+    return True
 
 
 def main(argv=None) -> int:
@@ -103,24 +225,27 @@ def main(argv=None) -> int:
         for s in sheets:
             counts[s] = counts.get(s, 0) + 1
         print(f"F-150: {len(pages)} pages: " + ", ".join(f"{s} {n}" for s, n in counts.items()))
-        print("print scale [%] of each sheet: " + ", ".join(f"{s} {v['scale']}" for s, v in print_report().items()))
-        by_page: dict = {}
+        book = laid_out_book()
+        print("print scale [%] of each sheet: " + ", ".join(f"{s} {v['scale']}" for s, v in book.print_report.items()))
+        charts = figure_charts(book)
+        for old in args.out.glob("*.png"):
+            old.unlink()
         for name, (sheet, words) in IMAGES.items():
             hits = [i for i, (p, s) in enumerate(zip(pages, sheets), 1) if s == sheet and (words is None or words in p)]
             if not hits:
                 print(f"  {name}: no {sheet} page shows {words!r}; not rendered", file=sys.stderr)
                 continue
-            by_page.setdefault(hits[0], []).append(name)
-        for old in args.out.glob("*.png"):
-            old.unlink()
-        for page, names in by_page.items():
-            # fig2 and fig3 on one page: fig2-3.png
-            name = names[0] + "".join("-" + n.removeprefix("fig") for n in names[1:])
-            stem = Path(tmp) / name
-            subprocess.run(["pdftoppm", "-png", "-r", str(args.dpi), "-f", str(page), "-l", str(page),
-                            "-singlefile", str(pdf), str(stem)], check=True)
-            shutil.copyfile(stem.with_suffix(".png"), args.out / f"{name}.png")
-            print(f"  {name}.png: page {page} ({sheets[page - 1]})")
+            page, target = hits[0], args.out / f"{name}.png"
+            if words is None:                          # a whole page
+                stem = Path(tmp) / name
+                subprocess.run(["pdftoppm", "-png", "-r", str(args.dpi), "-f", str(page), "-l", str(page),
+                                "-singlefile", str(pdf), str(stem)], check=True)
+                shutil.copyfile(stem.with_suffix(".png"), target)
+                print(f"  {name}.png: page {page} ({sheet})")
+            elif crop_chart(pdf, page, name.removeprefix("fig"), charts[name.removeprefix("fig")], target, Path(tmp)):
+                print(f"  {name}.png: the chart on page {page} ({sheet})")
+            else:
+                print(f"  {name}: no title {words!r} found on page {page}; not rendered", file=sys.stderr)
     return 0
 
 
