@@ -14,7 +14,9 @@ from click.testing import CliRunner
 
 from evbook.cli import main
 from evbook.errors import InputError
+from evbook.io.inputs import AXLE_GEAR_KEYS, MOTOR_KEYS, STUDY_DEFAULTS, TOP_LEVEL
 from evbook.io.loader import from_data
+from evbook.io.powertrain_inputs import DATASHEET_KEYS, TARGET_KEYS
 from evbook.io.schema import COMMITTED_PATH, json_schema, schema_text
 
 from vehicles import VEHICLES, variant
@@ -38,6 +40,22 @@ def test_schema_command_prints_the_committed_schema():
     assert out.output == committed == schema_text(), \
         "docs/evbook.schema.json is stale: python -m evbook schema > docs/evbook.schema.json"
     assert json.loads(committed)["$schema"] == "https://json-schema.org/draft/2020-12/schema"
+
+
+def test_the_motor_forms_and_studies_have_the_loaders_keys(validator):
+    props = validator.schema["properties"]
+    table, datasheet = (f["properties"] for f in props["motor"]["oneOf"])
+    assert set(table) == set(MOTOR_KEYS) and set(datasheet) == set(DATASHEET_KEYS)
+    axle_table, axle_sheet = (f["properties"] for f in props["front_motor"]["oneOf"])
+    assert set(axle_table) == set(MOTOR_KEYS) | set(AXLE_GEAR_KEYS)
+    assert set(axle_sheet) == set(DATASHEET_KEYS) | set(AXLE_GEAR_KEYS)
+    listed = {frozenset(f["properties"]) for f in props["motors"]["items"]["oneOf"]}
+    assert listed == {frozenset(axle_table) | {"axle"}, frozenset(axle_sheet) | {"axle"}}
+    studies = props["studies"]["properties"]
+    for study, defaults in STUDY_DEFAULTS.items():
+        assert set(studies[study]["properties"]) == set(defaults), study
+    assert set(props["requirements"]["properties"]["acceleration"]["items"]["properties"]) == set(TARGET_KEYS)
+    assert set(props) == TOP_LEVEL
 
 
 def test_every_key_has_a_description_and_closed_objects(validator):

@@ -259,6 +259,8 @@ def reference(write: bool):
     """Regenerate the reference pages of docs/ (input keys, output names, command line) from the code."""
     from .reference import ROOT, pages, write_pages
 
+    if not (ROOT / "docs").is_dir():
+        _fail(EvbookError(f"reference: no docs/ folder at {ROOT}: run it from a source checkout of evbook"))
     if write:
         for path in write_pages(main):
             click.echo(f"wrote {path}")

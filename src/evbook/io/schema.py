@@ -22,10 +22,10 @@ from __future__ import annotations
 import json
 
 from .cycle_data import BUNDLED
-from .inputs import (AXLE_GEAR_KEYS, FIELDS, MAX_FIG2_RANGES, MOTOR_KEYS, SECTIONS, STUDY_DEFAULTS, STUDY_FIELDS,
+from .inputs import (AXLE_GEAR_KEYS, FIELDS, MAX_FIG2_RANGES, SECTIONS, STUDY_DEFAULTS, STUDY_FIELDS,
                      Field, describe_bounds, motor_fields, range_field, target_fields)
 from .limits import MAX_DESCRIPTION_CHARS, MAX_MOTOR_ROWS, MAX_NAME_CHARS, MAX_NOTES_CHARS, MAX_SWEEPS
-from .powertrain_inputs import DATASHEET_KEYS, TARGET_KEYS
+from .powertrain_inputs import TARGET_KEYS
 from .studies import OUTPUTS, TORQUE_SCALE
 from .units import DIMENSIONS
 
@@ -200,8 +200,6 @@ def _motor_forms(block: str, axle: bool, listed: bool = False) -> dict:
                        "efficiency": efficiency, **gear},
         "required": (["axle"] if listed else []) + ["peak_torque", "peak_power", "max_speed", "efficiency"],
     }
-    assert set(table["properties"]) - set(extra) - set(gear) == set(MOTOR_KEYS)
-    assert set(datasheet["properties"]) - set(extra) - set(gear) == set(DATASHEET_KEYS)
     return {"oneOf": [table, datasheet]}
 
 
@@ -234,7 +232,6 @@ def _studies() -> dict:
                                 "description": "Driving ranges, one curve of Fig. 2 each",
                                 "items": {k: v for k, v in rng.items() if k not in ("title",)},
                                 "default": defaults["ranges"], "x-dimension": "length"}, **props}
-        assert set(props) == set(defaults)
         figs[study] = {"type": "object", "additionalProperties": False, "description": descriptions[study],
                        "properties": props}
     numeric = [f.key for f in FIELDS if f.dimension != "choice"]
@@ -301,11 +298,14 @@ def json_schema() -> dict:
         by_section[f.path[0]].append(f)
     words = {
         "vehicle": "The vehicle as converted: mass without battery, aerodynamics (or the measured road load), "
-                   "geometry, tyres, driven axle",
+                   "geometry, tyres, driven axle. Give drag_coefficient and rolling_resistance_coefficient (the "
+                   "paper's), or road_load (measured), not both; frontal_area either way",
         "environment": "Air, gravity, road friction and grade for cruise and acceleration",
         "battery": "The candidate battery pack",
         "drivetrain": "Battery-to-wheel efficiency, gear, and the drive-cycle terms",
-        "requirements": "The vehicle-level requirements: range, cruise speed, 0-60 mph time, gradeability",
+        "requirements": "The vehicle-level requirements: range, cruise speed, 0-60 mph time, gradeability. "
+                        "range, range_speed, average_grade and battery.specific_energy are the range model's "
+                        "inputs: all four, or none in a file with a motor (a dynamics-only study)",
     }
     extra = {"requirements": {"acceleration": _targets(),
                               "range_cycle": {"type": "string", "description": "One of the cycles: the range "
