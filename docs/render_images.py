@@ -6,8 +6,9 @@ text (``pdftotext``) and writes them as PNG with ``pdftoppm`` (poppler-utils) un
 
 - ``summary.png``: the Summary page, the design review;
 - ``fig2.png`` ... ``fig9.png``: each of the paper's figures as printed (Sweeps: Figs. 2-4; Trace:
-  Fig. 8; Dynamic: Fig. 9), cropped from its page to the chart: found by its title's position
-  (``pdftotext -bbox``) and its printed size (the chart's size times the sheet's print scale).
+  Fig. 8; Dynamic: Fig. 9), and ``cycle-udds.png``, ``cycle-consumption.png`` (Cycles), each cropped
+  from its page to the chart: found by its title's position (``pdftotext -bbox``) and its frame, with
+  its printed size (the chart's size times the sheet's print scale) as the first estimate.
 
 It also prints the pages of each sheet, the total and each sheet's print scale: the figures the docs
 state about printing.
@@ -38,14 +39,16 @@ from evbook.workbook.build import build_workbook  # noqa: E402
 
 SHEETS = {v for k, v in vars(layout).items() if k.startswith("SHEET_") and isinstance(v, str)}
 
-#: image -> (sheet whose header the page carries, words the page must show)
+#: image -> (sheet whose footer the page carries, the start of the chart's title; None: the whole page)
 IMAGES = {
     "summary": ("Summary", None),
-    "fig2": ("Sweeps", "Fig. 2"),
-    "fig3": ("Sweeps", "Fig. 3"),
-    "fig4": ("Sweeps", "Fig. 4"),
-    "fig8": ("Trace", "Fig. 8"),
-    "fig9": ("Dynamic", "Fig. 9"),
+    "fig2": ("Sweeps", "Fig. 2:"),
+    "fig3": ("Sweeps", "Fig. 3:"),
+    "fig4": ("Sweeps", "Fig. 4:"),
+    "fig8": ("Trace", "Fig. 8:"),
+    "fig9": ("Dynamic", "Fig. 9:"),
+    "cycle-udds": ("Cycles", "udds: speed"),
+    "cycle-consumption": ("Cycles", "Battery energy per"),
 }
 
 
@@ -82,28 +85,27 @@ def laid_out_book():
     return render(inp, m.results, m.dynamic, m.derived, m.studies, m.acceleration, m.cycles, package=False)[1]
 
 
-def figure_charts(book) -> dict:
-    """``{figure number: (sheet, chart width [pt], chart height [pt])}`` as printed, from the charts' titles
-    ``Fig. N: ...`` and each sheet's print scale (xlsxwriter sizes charts in pixels, 0.75 pt each)."""
-    out = {}
-    for ws in book.sheets:
-        scale = book.print_report[ws.name]["scale"] / 100
-        for _, _, chart, opt in ws.chart_boxes:
-            m = re.match(r"Fig\. (\d+):", chart.title.name or "")
-            if m and m.group(1) not in out:
-                out[m.group(1)] = (ws.name, chart.width * opt.get("x_scale", 1) * 0.75 * scale,
-                                   chart.height * opt.get("y_scale", 1) * 0.75 * scale)
-    return out
+def chart_size(book, sheet: str, title: str):
+    """(chart width, chart height) [pt] as printed of the first chart on ``sheet`` whose title starts with
+    ``title``: its size times the sheet's print scale (xlsxwriter sizes charts in pixels, 0.75 pt each)."""
+    ws = next(w for w in book.sheets if w.name == sheet)
+    scale = book.print_report[sheet]["scale"] / 100
+    for _, _, chart, opt in ws.chart_boxes:
+        if (chart.title.name or "").startswith(title):
+            return chart.width * opt.get("x_scale", 1) * 0.75 * scale, chart.height * opt.get("y_scale", 1) * 0.75 * scale
+    return None
 
 
-def title_box(pdf: Path, page: int, figure: str):
-    """The printed title line ``Fig. N: ...`` of a chart on ``page``: (x centre, top) [pt], or None."""
+def title_box(pdf: Path, page: int, title: str):
+    """The printed title line of a chart, starting with the words of ``title``, on ``page``: (x centre, top)
+    [pt], or None."""
     xml = subprocess.run(["pdftotext", "-f", str(page), "-l", str(page), "-bbox", str(pdf), "-"],
                          capture_output=True, text=True, check=True).stdout
     words = [(float(a), float(b), float(c), w) for a, b, c, w in
              re.findall(r'<word xMin="([\d.]+)" yMin="([\d.]+)" xMax="([\d.]+)" yMax="[\d.]+">([^<]*)</word>', xml)]
-    for i, (x0, y0, x1, w) in enumerate(words[:-1]):
-        if w == "Fig." and words[i + 1][3] == f"{figure}:":
+    want = title.split()
+    for i, (x0, y0, x1, w) in enumerate(words):
+        if [x[3] for x in words[i:i + len(want)]] == want:
             line = [words[i]]
             for nxt in words[i + 1:]:                  # the words of the title, left to right on its line
                 if abs(nxt[1] - y0) > 0.5 or nxt[0] - line[-1][2] > 6:
@@ -180,18 +182,22 @@ def frame(pdf: Path, page: int, cx: float, top: float, w: float, h: float, dpi: 
     rows = np.nonzero(ink[:, left:right + 1].mean(axis=1) >= 0.95)[0]
     if len(rows) < 2:
         return None
-    top_px, bottom_px = int(rows.min()), int(rows.max())
+    title_px = top * px - y0
+    above = rows[rows < title_px]
+    if not len(above):
+        return None
+    top_px, bottom_px = int(above.max()), int(rows.max())     # the frame line nearest above the title
     return int(x0) + left, int(y0) + top_px, right - left + 1, bottom_px - top_px + 1
 
 
-def crop_chart(pdf: Path, page: int, figure: str, size, out: Path, tmp: Path, width_px: int = 900) -> bool:
-    """Render just the chart of ``Fig. N`` on ``page`` as PNG, about ``width_px`` wide: found by its title
-    (``pdftotext -bbox``) and its frame, with the chart's size as printed as the first estimate."""
-    box = title_box(pdf, page, figure)
-    if box is None:
+def crop_chart(pdf: Path, page: int, title: str, size, out: Path, tmp: Path, width_px: int = 900) -> bool:
+    """Render just the chart titled ``title...`` on ``page`` as PNG, about ``width_px`` wide: found by its
+    title (``pdftotext -bbox``) and its frame, with the chart's size as printed as the first estimate."""
+    box = title_box(pdf, page, title)
+    if box is None or size is None:
         return False
     cx, top = box
-    w, h = size[1], size[2]
+    w, h = size
     dpi = max(72, round(width_px / (w / 72)))
     found = frame(pdf, page, cx, top, w, h, dpi, tmp)
     if found is None:
@@ -227,7 +233,6 @@ def main(argv=None) -> int:
         print(f"F-150: {len(pages)} pages: " + ", ".join(f"{s} {n}" for s, n in counts.items()))
         book = laid_out_book()
         print("print scale [%] of each sheet: " + ", ".join(f"{s} {v['scale']}" for s, v in book.print_report.items()))
-        charts = figure_charts(book)
         for old in args.out.glob("*.png"):
             old.unlink()
         for name, (sheet, words) in IMAGES.items():
@@ -242,7 +247,7 @@ def main(argv=None) -> int:
                                 "-singlefile", str(pdf), str(stem)], check=True)
                 shutil.copyfile(stem.with_suffix(".png"), target)
                 print(f"  {name}.png: page {page} ({sheet})")
-            elif crop_chart(pdf, page, name.removeprefix("fig"), charts[name.removeprefix("fig")], target, Path(tmp)):
+            elif crop_chart(pdf, page, words, chart_size(book, sheet, words), target, Path(tmp)):
                 print(f"  {name}.png: the chart on page {page} ({sheet})")
             else:
                 print(f"  {name}: no title {words!r} found on page {page}; not rendered", file=sys.stderr)
