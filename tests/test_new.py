@@ -112,3 +112,57 @@ def test_an_existing_file_is_not_replaced_without_force(tacoma, tmp_path):
         tacoma.read_text().splitlines()[0], out.read_text().splitlines()[0])
     bad = CliRunner().invoke(main, ["new", "--donor", DONOR, "-o", str(tmp_path / "x.txt")])
     assert bad.exit_code == 2 and ".yaml" in bad.output and not (tmp_path / "x.txt").exists()
+
+
+@pytest.mark.parametrize("donor, pick, axle, assumed", [
+    ("honda civic fwd 3375", "1", "front", False),            # "2-Wheel Drive, Front"
+    ("tesla model y", "1", "rear", True),                     # "All Wheel Drive": one motor assumed on the rear
+])
+def test_the_driven_axle_follows_the_donors_drive(tmp_path, donor, pick, axle, assumed):
+    out = tmp_path / "v.yaml"
+    res = CliRunner().invoke(main, ["new", "--donor", donor, "--pick", pick, "-o", str(out)])
+    assert res.exit_code == 0, res.output
+    line = next(x for x in out.read_text().splitlines() if x.strip().startswith("driven_axle:"))
+    assert line.split("#")[0].split(":")[1].strip() == axle
+    assert ("ASSUMPTION" in line) == assumed
+    load(out)                                                 # valid as written
+
+
+def _console_blocks(text: str):
+    """(command, expected output lines) of every ``$ command`` in the page's console blocks."""
+    out = []
+    for block in re.findall(r"```console\n(.*?)```", text, re.S):
+        for line in block.splitlines():
+            if line.startswith("$ "):
+                out.append((line[2:], []))
+            elif out:
+                out[-1][1].append(line)
+    return out
+
+
+def test_the_tutorials_commands_print_what_it_shows(tmp_path):
+    """docs/tutorial.md: each command runs and prints the lines the page shows (``...``: lines left out; a
+    line ending in ``...``: its start), with the edit of step 4 made as the page describes it."""
+    import shlex
+    import subprocess
+    import sys
+
+    steps = _console_blocks((ROOT / "docs" / "tutorial.md").read_text(encoding="utf-8"))
+    assert [c.split()[1] for c, _ in steps] == ["donor", "new", "build", "build", "diff"]
+    norm = lambda s: " ".join(s.split())                      # noqa: E731 - the page's columns are narrowed
+    for command, expected in steps:
+        if command.startswith("evbook build tacoma.yaml -o"):   # step 4: the donor's wheelbase, a larger pack
+            path = tmp_path / "tacoma.yaml"
+            text = re.sub(r"(?m)^  wheelbase: 126 in .*$", "  wheelbase: 127.4 in", path.read_text())
+            text = re.sub(r"(?m)^  mass: 1000 lb .*$", "  mass: 1200 lb", text)
+            path.write_text(text)
+        res = subprocess.run([sys.executable, "-m", "evbook", *shlex.split(command)[1:]], cwd=tmp_path,
+                             capture_output=True, text=True, timeout=300)
+        assert res.returncode in (0, 1), f"{command}: {res.stderr}"
+        got = [norm(x) for x in res.stdout.splitlines()]
+        for line in expected:
+            if line.strip() == "...":
+                continue
+            want = norm(line.removesuffix("..."))
+            ok = any(g.startswith(want) for g in got) if line.endswith("...") else want in got
+            assert ok, f"{command}: the tutorial shows {line!r}, evbook printed:\n{res.stdout}"
