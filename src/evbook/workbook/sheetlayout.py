@@ -52,6 +52,10 @@ PX_PER_PT = 4.0 / 3.0
 #: font's extra lines.
 BLOCK_ROW_PT = 360.0
 
+#: The print scale [%] down to which :func:`print_setup` shrinks a sheet that fits the page width at a
+#: larger one, where that saves a page: 11-pt cell text prints at 6 pt, as small as a printed table reads
+#: comfortably. (A sheet whose columns need a smaller scale to fit the width prints at that scale.)
+LEGIBLE_SCALE = 55
 #: A4 [mm], margins [in] used by :func:`print_setup`.
 A4_MM = (297.0, 210.0)
 MARGIN_LR_IN, MARGIN_TB_IN, MARGIN_HF_IN = 0.4, 0.6, 0.25
@@ -461,10 +465,10 @@ def print_setup(ws: FitSheet, vehicle: str, header_rows: tuple[int, int] | None 
             r += 1
         return breaks
 
-    # the scale that fits the width, or up to 15 % smaller where that saves a page (a last page of a
-    # few rows)
+    # the scale that fits the width, or smaller where that saves a page: up to 15 % smaller, and further
+    # down to LEGIBLE_SCALE (a sheet printed larger than that, e.g. a long narrow list, folds onto fewer pages)
     scale, breaks = fit_scale, paginate(fit_scale)
-    for s in range(fit_scale - 1, max(9, int(fit_scale * 0.85)) - 1, -1):
+    for s in range(fit_scale - 1, max(9, min(int(fit_scale * 0.85), LEGIBLE_SCALE)) - 1, -1):
         b = paginate(s)
         if len(b) < len(breaks):
             scale, breaks = s, b
