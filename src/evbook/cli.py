@@ -57,7 +57,7 @@ class _OneLineGroup(click.Group):
             sys.exit(2)
         except MemoryError:
             click.echo("evbook: error: out of memory (the input is beyond what this machine can hold; see the "
-                       "limits in the README)", err=True)
+                       "limits in docs/limits.md)", err=True)
             sys.exit(2)
         sys.exit(rv if isinstance(rv, int) else 0)
 
@@ -77,7 +77,7 @@ def main():
 @click.option("--force", is_flag=True,
               help="Replace an existing workbook whose inputs differ, keeping it as <name>.backup.xlsx.")
 @click.option("--no-limit", is_flag=True,
-              help="Run studies beyond the stated limits of points and estimated time (see README, Limits).")
+              help="Run studies beyond the stated limits of points and estimated time (see docs/limits.md).")
 def build(input_file: Path | None, from_book: Path | None, output: Path | None, force: bool, no_limit: bool):
     """Build the requirements workbook from a vehicle file (YAML) or an edited workbook."""
     from .workbook.build import build_workbook
@@ -207,6 +207,69 @@ def donor(text: tuple, year: int, pick: int | None):
     except EvbookError as exc:
         _fail(exc)
     click.echo(out, nl=False)
+
+
+@main.command()
+@click.option("--donor", "donor_text", required=True,
+              help='Words of the donor in the EPA test car list, as for evbook donor, e.g. "toyota tacoma 2wd 4250".')
+@click.option("--pick", type=int, default=None, help="Configuration N of evbook donor's table, when several match.")
+@click.option("--year", type=int, default=2022, show_default=True, help="Model year of the EPA test car list.")
+@click.option("--name", default=None, help="The vehicle's name (default: the donor's make and model).")
+@click.option("-o", "--output", type=click.Path(dir_okay=False, path_type=Path), required=True,
+              help="Vehicle file to write (.yaml or .yml).")
+@click.option("--force", is_flag=True, help="Replace an existing file.")
+def new(donor_text: str, pick: int | None, year: int, name: str | None, output: Path, force: bool):
+    """Write a complete, commented vehicle file for a donor vehicle.
+
+    The donor's measured road load and test weight come from the EPA test car
+    list; every other value starts from the paper's F-150 and is marked
+    ASSUMPTION. evbook build works on the file at once.
+    """
+    from .io.newfile import choose, schema_reference, vehicle_text
+    from .io.safefile import write_text_file
+
+    try:
+        if output.suffix.lower() not in (".yaml", ".yml"):
+            raise EvbookError(f"output {output}: a vehicle file must end in .yaml or .yml")
+        conf = choose(donor_text, year=year, pick=pick)
+        text = vehicle_text(conf, year=year, schema=schema_reference(output), name=name)
+        write_text_file(text, output, force=force)
+    except EvbookError as exc:
+        _fail(exc)
+    click.echo(f"wrote {output}: {conf.make} {conf.model}, {conf.drive}, {conf.test_weight_lb:g} lb test weight; "
+               f"values marked ASSUMPTION are the paper's F-150 until measured")
+
+
+@main.command()
+def schema():
+    """Print the JSON Schema (draft 2020-12) of the input file, for editors.
+
+    Point an editor's YAML support at it with a first line
+    '# yaml-language-server: $schema=PATH' in the vehicle file (the templates
+    point at docs/evbook.schema.json, which equals this output).
+    """
+    from .io.schema import schema_text
+
+    click.echo(schema_text(), nl=False)
+
+
+@main.command(hidden=True)
+@click.option("--write", is_flag=True, help="Rewrite the pages (default: list those that differ, exit 1 if any).")
+def reference(write: bool):
+    """Regenerate the reference pages of docs/ (input keys, output names, command line) from the code."""
+    from .reference import ROOT, pages, write_pages
+
+    if not (ROOT / "docs").is_dir():
+        _fail(EvbookError(f"reference: no docs/ folder at {ROOT}: run it from a source checkout of evbook"))
+    if write:
+        for path in write_pages(main):
+            click.echo(f"wrote {path}")
+        return
+    stale = [rel for rel, text in pages(main).items()
+             if not (ROOT / rel).is_file() or (ROOT / rel).read_text(encoding="utf-8") != text]
+    for rel in stale:
+        click.echo(f"{rel} differs from the code; regenerate: python -m evbook reference --write")
+    sys.exit(1 if stale else 0)
 
 
 if __name__ == "__main__":  # pragma: no cover
