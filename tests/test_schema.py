@@ -14,7 +14,7 @@ from click.testing import CliRunner
 
 from evbook.cli import main
 from evbook.errors import InputError
-from evbook.io.inputs import AXLE_GEAR_KEYS, MOTOR_KEYS, STUDY_DEFAULTS, TOP_LEVEL
+from evbook.io.inputs import AXLE_GEAR_KEYS, MOTOR_KEYS, RATING_KEYS, STUDY_DEFAULTS, TOP_LEVEL
 from evbook.io.loader import from_data
 from evbook.io.powertrain_inputs import DATASHEET_KEYS, TARGET_KEYS
 from evbook.io.schema import COMMITTED_PATH, json_schema, schema_text
@@ -45,10 +45,10 @@ def test_schema_command_prints_the_committed_schema():
 def test_the_motor_forms_and_studies_have_the_loaders_keys(validator):
     props = validator.schema["properties"]
     table, datasheet = (f["properties"] for f in props["motor"]["oneOf"])
-    assert set(table) == set(MOTOR_KEYS) and set(datasheet) == set(DATASHEET_KEYS)
+    assert set(table) == set(MOTOR_KEYS) | set(RATING_KEYS) and set(datasheet) == set(DATASHEET_KEYS) | set(RATING_KEYS)
     axle_table, axle_sheet = (f["properties"] for f in props["front_motor"]["oneOf"])
-    assert set(axle_table) == set(MOTOR_KEYS) | set(AXLE_GEAR_KEYS)
-    assert set(axle_sheet) == set(DATASHEET_KEYS) | set(AXLE_GEAR_KEYS)
+    assert set(axle_table) == set(MOTOR_KEYS) | set(AXLE_GEAR_KEYS) | set(RATING_KEYS)
+    assert set(axle_sheet) == set(DATASHEET_KEYS) | set(AXLE_GEAR_KEYS) | set(RATING_KEYS)
     listed = {frozenset(f["properties"]) for f in props["motors"]["items"]["oneOf"]}
     assert listed == {frozenset(axle_table) | {"axle"}, frozenset(axle_sheet) | {"axle"}}
     studies = props["studies"]["properties"]

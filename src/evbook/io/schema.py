@@ -22,8 +22,8 @@ from __future__ import annotations
 import json
 
 from .cycle_data import BUNDLED
-from .inputs import (AXLE_GEAR_KEYS, FIELDS, MAX_FIG2_RANGES, SECTIONS, STUDY_DEFAULTS, STUDY_FIELDS,
-                     Field, describe_bounds, motor_fields, range_field, target_fields)
+from .inputs import (FIELDS, MAX_FIG2_RANGES, SECTIONS, STUDY_DEFAULTS, STUDY_FIELDS,
+                     Field, describe_bounds, motor_fields, motor_option_fields, range_field, target_fields)
 from .limits import MAX_DESCRIPTION_CHARS, MAX_MOTOR_ROWS, MAX_NAME_CHARS, MAX_NOTES_CHARS, MAX_SWEEPS
 from .powertrain_inputs import TARGET_KEYS
 from .studies import OUTPUTS, TORQUE_SCALE
@@ -154,7 +154,8 @@ def _vehicle_road_load_rule() -> list:
 
 def _motor_forms(block: str, axle: bool, listed: bool = False) -> dict:
     """A motor block: the table form (the paper's) or the datasheet form; on an axle with its own gear."""
-    gear = {k: field_schema(f) for k, f in motor_fields("front_motor").items() if k in AXLE_GEAR_KEYS} if axle else {}
+    # optional in either form: the duty ratings and, on an axle, its own reduction gear
+    gear = {k: field_schema(f) for k, f in motor_option_fields("front_motor" if axle else block).items()}
     extra = {"axle": {"type": "string", "enum": ["front", "rear"], "description": "The axle this motor drives"}} \
         if listed else {}
     description = {"type": "string", "maxLength": MAX_DESCRIPTION_CHARS,
