@@ -70,3 +70,45 @@ def formulas_of(path):
         names = {d.get("name"): d.text for d in book.iter(f"{{{NS['m']}}}definedName")
                  if d.get("localSheetId") is None and not d.get("name", "").startswith("_xlnm.")}
     return formulas, arrays, names
+
+
+#: Excel's built-in number formats that a workbook may refer to by id alone (ECMA-376 Part 1, 18.8.30).
+BUILTIN_FORMATS = {0: "General", 1: "0", 2: "0.00", 3: "#,##0", 4: "#,##0.00", 9: "0%", 10: "0.00%", 11: "0.00E+00",
+                   12: "# ?/?", 13: "# ??/??", 14: "mm-dd-yy", 49: "@"}
+
+
+def read_cells(path) -> dict:
+    """Every cell of every sheet from one pass over the file's XML parts (a fraction of openpyxl's time):
+    ``{sheet: {"A1": (value, formula or None, number format)}}``, with the sheet's state under the key
+    ``"_state"``. Values as cached: numbers as float, booleans as bool, text (shared strings resolved) as str;
+    a formula's text starts with ``=``."""
+    with zipfile.ZipFile(path) as z:
+        book = ET.fromstring(z.read("xl/workbook.xml"))
+        book_rels = _rels(z, "xl/workbook.xml")
+        shared = []
+        if "xl/sharedStrings.xml" in z.namelist():
+            for si in ET.fromstring(z.read("xl/sharedStrings.xml")).findall("m:si", NS):
+                shared.append("".join(t.text or "" for t in si.iter(f"{{{NS['m']}}}t")))
+        styles = ET.fromstring(z.read("xl/styles.xml"))
+        custom = {int(f.get("numFmtId")): f.get("formatCode") for f in styles.iter(f"{{{NS['m']}}}numFmt")}
+        xfs = [int(xf.get("numFmtId", 0)) for xf in styles.find("m:cellXfs", NS).findall("m:xf", NS)]
+        out = {}
+        for s in book.find("m:sheets", NS):
+            root = ET.fromstring(z.read(book_rels[s.get(R_ID)]))
+            cells = {"_state": s.get("state") or "visible"}
+            for c in root.iter(f"{{{NS['m']}}}c"):
+                f, v, t = c.find("m:f", NS), c.find("m:v", NS), c.get("t")
+                text = None if v is None else v.text
+                if t == "s":
+                    value = shared[int(text)]
+                elif t == "b":
+                    value = text == "1"
+                elif t in ("str", "inlineStr", "e"):
+                    value = text if t != "inlineStr" else "".join(x.text or "" for x in c.iter(f"{{{NS['m']}}}t"))
+                else:
+                    value = None if text is None else float(text)
+                fid = xfs[int(c.get("s", 0))]
+                fmt = custom.get(fid, BUILTIN_FORMATS.get(fid, f"builtin {fid}"))
+                cells[c.get("r")] = (value, None if f is None or f.text is None else "=" + f.text, fmt)
+            out[s.get("name")] = cells
+    return out

@@ -17,6 +17,7 @@ import openpyxl
 import pytest
 
 from _ooxml import NS, _rels, chart_anchors  # noqa: E402
+from _xlsx import read_cells
 from evbook.workbook.layout import REQUIREMENTS as REQ
 from evbook.workbook.layout import SHEET_REQ, SUPPLIER, letter
 
@@ -84,24 +85,54 @@ def _decimals(nf):
 
 
 def test_numbers_follow_the_rules_of_their_unit_and_never_use_scientific_notation(built_books):
+    from openpyxl.utils.cell import coordinate_from_string, column_index_from_string, get_column_letter
+
     checked = 0
     for key, (_, path) in built_books.items():
-        wb = openpyxl.load_workbook(path)
-        for ws in wb.worksheets:
-            for row in ws.iter_rows():
-                for c in row:
-                    numeric = isinstance(c.value, (int, float)) and not isinstance(c.value, bool)
-                    if not numeric and not (isinstance(c.value, str) and c.value.startswith("=")):
-                        continue
-                    nf = c.number_format
-                    assert "E+" not in nf.upper() and "E-" not in nf.upper(), (key, ws.title, c.coordinate, nf)
-                    if nf != "General":
-                        assert nf.startswith("#,##0") and _decimals(nf) <= 6, (key, ws.title, c.coordinate, nf)
-                    unit = ws.cell(c.row, c.column + 1).value
-                    if numeric and nf != "General" and unit in HAND_DECIMALS:
-                        assert _decimals(nf) == HAND_DECIMALS[unit], (key, ws.title, c.coordinate, nf, unit)
-                        checked += 1
+        for sheet, cells in read_cells(path).items():
+            for addr, cell in cells.items():
+                if addr == "_state":
+                    continue
+                value, formula, nf = cell
+                numeric = formula is None and isinstance(value, float)
+                if not numeric and formula is None:
+                    continue
+                assert "E+" not in nf.upper() and "E-" not in nf.upper(), (key, sheet, addr, nf)
+                if nf != "General":
+                    assert nf.startswith("#,##0") and _decimals(nf) <= 6, (key, sheet, addr, nf)
+                col, row = coordinate_from_string(addr)
+                right = cells.get(f"{get_column_letter(column_index_from_string(col) + 1)}{row}")
+                unit = None if right is None else right[1] or right[0]
+                if numeric and nf != "General" and unit in HAND_DECIMALS:
+                    assert _decimals(nf) == HAND_DECIMALS[unit], (key, sheet, addr, nf, unit)
+                    checked += 1
     assert checked > 50
+
+
+def test_the_fast_cell_reader_reads_what_openpyxl_reads(built_books):
+    """tests/_xlsx.read_cells against openpyxl on one workbook: every cell's value or formula and its format."""
+    path = built_books["f150"][1]
+    fast = read_cells(path)
+    wf, wv = openpyxl.load_workbook(path), openpyxl.load_workbook(path, data_only=True)
+    compared = 0
+    for ws in wf.worksheets:
+        cells = fast[ws.title]
+        assert cells["_state"] == ws.sheet_state
+        for row in ws.iter_rows():
+            for c in row:
+                if c.value is None:
+                    continue
+                value, formula, nf = cells[c.coordinate]
+                if isinstance(c.value, str) and c.value.startswith("="):
+                    assert formula == c.value, c.coordinate
+                    cached = wv[ws.title][c.coordinate].value
+                    assert value == cached or (isinstance(cached, (int, float)) and value == float(cached)), c.coordinate
+                elif formula is None:
+                    assert value == c.value or (isinstance(c.value, (int, float)) and value == float(c.value)), \
+                        c.coordinate
+                assert nf == c.number_format, (c.coordinate, nf, c.number_format)
+                compared += 1
+    assert compared > 3000
 
 
 def test_every_sheet_prints_with_vehicle_sheet_and_page_number(f150):

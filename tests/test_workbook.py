@@ -11,7 +11,7 @@ import pytest
 from evbook.io import loader as inputs_mod
 from evbook.physics import steady as model
 from evbook.workbook.writer import render
-from _xlsx import charts_on_sheet
+from _xlsx import charts_on_sheet, formulas_of, read_cells
 from vehicles import TEMPLATE
 
 OUTPUT_NAMES = ["cruise_motor_power", "cruise_battery_power", "cruise_battery_current", "range_trip_energy",
@@ -132,16 +132,17 @@ def test_infeasible_range_is_said_in_words(built_books):
 
 def test_master_check_true_and_shown_on_every_sheet(built_books):
     for key, (_, path) in built_books.items():
-        wv = openpyxl.load_workbook(path, data_only=True)
-        assert _cell(wv, "checks_master").value is True, key
-        wf = openpyxl.load_workbook(path)
+        cells = read_cells(path)
+        sheet, ref = formulas_of(path)[2]["checks_master"].split("!")
+        assert cells[sheet.strip("'")][ref.replace("$", "")][0] is True, key
         # with Python-computed results the banner tells stale (only the staleness check fails) from broken
         banners = {"=checks_master", '=IF(checks_master,TRUE,IF(checks_model,"STALE – rebuild",FALSE))'}
-        for ws in wf.worksheets:
-            if ws.sheet_state != "visible":       # the hidden build record (_evbook) has no banner
+        for title, sheet_cells in cells.items():
+            if sheet_cells["_state"] != "visible":       # the hidden build record (_evbook) has no banner
                 continue
-            assert ws["B2"].value in banners, (key, ws.title)
-            assert wv[ws.title]["B2"].value is True, (key, ws.title)
+            value, formula, _ = sheet_cells["B2"]
+            assert formula in banners, (key, title)
+            assert value is True, (key, title)
 
 
 def test_charts_for_figures_2_3_4(built_books):
