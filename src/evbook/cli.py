@@ -187,6 +187,75 @@ def diff(old: Path, new: Path, rtol: float, fmt: str, max_rows: int | None, writ
 
 
 @main.command()
+@click.argument("sources", nargs=-1, required=True, type=click.Path(dir_okay=False, path_type=Path))
+@click.option("-o", "--output", type=click.Path(dir_okay=False, path_type=Path), default=None,
+              help="Snapshot file to write or check, '-' for standard output (default: <name>.values.tsv beside "
+                   "each source; only with one source).")
+@click.option("--check", "check_only", is_flag=True,
+              help="Write nothing: exit 1 when a snapshot no longer matches its source, one line per difference.")
+@click.option("--rtol", type=click.FloatRange(min=0), default=1e-9, show_default=True,
+              help="With --check: relative tolerance of numbers (the file keeps 12 significant digits).")
+def snapshot(sources: tuple, output: Path | None, check_only: bool, rtol: float):
+    """Write the results of vehicles (YAML, or workbooks) by defined name as a text file to commit beside them.
+
+    One tab-separated line per defined name, sorted: kind (input, formula, python), value recomputed (never a
+    cached value), unit, cell, value as typed; a range on one line (n, first, last, min, max, mean). No date,
+    no path: the same vehicle gives the same file. Exit 0 written or up to date, 1 stale (--check), 2 bad input.
+    """
+    from .io.safefile import write_text_file
+    from .verify.values import check_snapshot, default_snapshot_path, snapshot_text, values_of
+
+    if output is not None and len(sources) > 1:
+        _fail(EvbookError("-o names one snapshot file: give one source, or none of -o for <name>.values.tsv "
+                          "beside each"))
+    stale = 0
+    try:
+        for source in sources:
+            target = output or default_snapshot_path(source)
+            if check_only:
+                if str(target) == "-":
+                    raise EvbookError("--check compares with a snapshot file: -o - has none")
+                diffs = check_snapshot(target, source, rtol=rtol)
+                if diffs:
+                    stale += 1
+                    click.echo(f"{target}: STALE: {len(diffs)} line{'s differ' if len(diffs) != 1 else ' differs'} from "
+                               f"{source} (refresh: evbook snapshot {source} -o {target})")
+                    for line in diffs:
+                        click.echo(f"  {line}")
+                else:
+                    click.echo(f"{target}: up to date with {source}")
+                continue
+            text = snapshot_text(values_of(source))
+            if str(target) == "-":
+                click.echo(text, nl=False)
+                continue
+            old = target.read_text(encoding="utf-8") if target.is_file() else None
+            if old == text:
+                click.echo(f"{target}: up to date")
+                continue
+            write_text_file(text, target, force=True, inputs=[("source", Path(source))])
+            click.echo(f"wrote {target} ({text.count(chr(10)) - 5} names)")
+    except EvbookError as exc:
+        _fail(exc)
+    sys.exit(1 if stale else 0)
+
+
+@main.command()
+@click.argument("book", type=click.Path(path_type=Path))
+def textconv(book: Path):
+    """Print a workbook's results by defined name for git diff (a textconv driver); always exit 0.
+
+    The same text as evbook snapshot, values recomputed (also for a file saved without cached values). A file
+    that cannot be read gives one line saying so, and exit 0, so that git diff goes on. Set up with
+    '*.xlsx diff=evbook' in .gitattributes and git config diff.evbook.textconv 'evbook textconv'.
+    """
+    from .verify.values import textconv as convert
+
+    click.echo(convert(book), nl=False)
+    sys.exit(0)
+
+
+@main.command()
 @click.argument("text", nargs=-1, required=True)
 @click.option("--year", type=int, default=2022, show_default=True, help="Model year of the EPA test car list.")
 @click.option("--pick", type=int, default=None,

@@ -1,0 +1,436 @@
+"""The results of a vehicle by defined name: the text snapshot and the textconv of ``git diff``.
+
+One line per defined name of the workbook, sorted by name, with its kind, its value, its unit and its cell:
+
+``kind``
+    ``input`` (a cell of the Inputs sheet or a constant no formula computes, e.g. a drive-cycle trace),
+    ``formula`` (a live formula) or ``python`` (a Python-computed cell, listed as such by the build
+    record :mod:`evbook.workbook.build_record`).
+``value``
+    Recomputed, never a cached value: every formula is evaluated with ``xleval`` (evbook's evaluator of
+    the formula text, :mod:`evbook.verify.xleval`) over the workbook's constants, so a workbook saved
+    without cached values (openpyxl) gives the same text as one saved by Excel, and a verdict whose
+    inputs were edited without a rebuild reads ``STALE`` as the workbook itself would. A vehicle file is
+    built in memory first (the same constants and formulas ``evbook build`` writes), so its snapshot equals
+    the snapshot of the workbook built from it. Numbers with 12 significant digits (the evbook model is
+    compared with two spreadsheet engines to 1e-9; 12 digits keep that and drop floating-point noise),
+    text as a JSON string, ``TRUE``/``FALSE``, an error code as it stands (``#DIV/0!``), nothing for empty.
+    A range (a motor table column, a drive-cycle trace) is one line: ``n=765 first=0 last=1 min=0 max=1
+    mean=0.5``.
+``unit``
+    The unit of the Names sheet (SI for the inputs, the reporting unit for outputs: kW, km, kWh).
+``typed``
+    For an input with a typed cell: its value as typed (``1000 lb``).
+
+No path, date or version appears: the same vehicle gives the same bytes.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ..errors import EvbookError, UnreadableWorkbook
+from ..io.limits import MAX_XLSX_BYTES
+from ..io.loader import load
+from ..io.safefile import open_regular
+from ..io.typed_inputs import cells_by_key, flatten, show
+from ..model.pipeline import compute_models
+from ..workbook.build_record import read_record
+from ..workbook.layout import NAMES, SHEET_INPUTS, SHEET_NAMES, letter
+from ..workbook.readback import name_area, open_workbook, read_raw
+from ..workbook.writer import render
+from . import engines, xleval
+from .check import _read_cells, _xleval_values
+
+__all__ = ["KINDS", "NamedValue", "Values", "SnapshotError", "values_of", "parse_snapshot", "snapshot_text",
+           "check_snapshot", "textconv"]
+
+#: Kinds of a named value.
+KINDS = ("input", "formula", "python")
+
+#: The columns of a snapshot line.
+COLUMNS = ("name", "kind", "value", "unit", "cell", "typed")
+
+_HEADER = ("# evbook snapshot: the results of this vehicle by defined name, recomputed (evbook snapshot).\n"
+           "# Refresh it with: evbook snapshot VEHICLE.yaml -o THIS_FILE; check it with --check.\n"
+           "# kind: input, formula (live) or python (Python-computed); numbers to 12 significant digits;\n"
+           "# a range is one line: n, first, last, min, max, mean.\n")
+
+#: Significant digits of a number in a snapshot.
+DIGITS = 12
+
+YAML_SUFFIXES = (".yaml", ".yml")
+SNAPSHOT_SUFFIXES = (".tsv",)
+
+
+class SnapshotError(EvbookError):
+    """A snapshot file that is not in the format :func:`snapshot_text` writes (exit code 2)."""
+
+    exit_code = 2
+
+
+@dataclass(frozen=True)
+class NamedValue:
+    """One defined name's result.
+
+    Attributes
+    ----------
+    name : str
+    kind : str
+        One of :data:`KINDS`.
+    value : float, str, bool, None or tuple
+        A number, text, a bool, None (empty) or an error code (str starting with ``#``); for a range the
+        summary ``(n, first, last, min, max, mean)`` of its numbers (NaN where it holds none), see
+        :func:`summarise`.
+    unit : str
+    cell : str
+        ``Sheet!E25`` or ``Sheet!E68:E76``.
+    typed : str
+        The value as typed, for an input cell ('' otherwise).
+    is_range : bool
+    error : bool
+        The value is a spreadsheet error code.
+    """
+
+    name: str
+    kind: str
+    value: object
+    unit: str
+    cell: str
+    typed: str = ""
+    is_range: bool = False
+    error: bool = False
+
+    def value_text(self) -> str:
+        """The value column of a snapshot line."""
+        if self.is_range:
+            n, *rest = self.value
+            return f"n={n} " + " ".join(f"{k}={_number(v)}" for k, v in zip(("first", "last", "min", "max", "mean"),
+                                                                          rest))
+        return _scalar_text(self.value, self.error)
+
+    def line(self) -> str:
+        return "\t".join((self.name, self.kind, self.value_text(), self.unit, self.cell, self.typed))
+
+
+@dataclass
+class Values:
+    """The named results of one vehicle.
+
+    Attributes
+    ----------
+    label : str
+        Where they come from (the path as given).
+    names : dict
+        ``{name: NamedValue}`` sorted by name.
+    typed : dict or None
+        ``{dotted input key: value as typed}`` (None for a snapshot file, which keeps only the typed column).
+    typed_cells : dict
+        ``{dotted input key: "Inputs!C25"}``.
+    """
+
+    label: str
+    names: dict = field(default_factory=dict)
+    typed: dict | None = None
+    typed_cells: dict = field(default_factory=dict)
+
+    def typed_inputs(self) -> dict:
+        """``{key: value as typed}``: the dotted keys of a workbook, or the names of a snapshot's typed column."""
+        if self.typed is not None:
+            return self.typed
+        return {v.name: v.typed for v in self.names.values() if v.typed}
+
+    def cells_of_typed(self) -> dict:
+        if self.typed is not None:
+            return self.typed_cells
+        return {v.name: v.cell for v in self.names.values() if v.typed}
+
+
+def _number(v: float) -> str:
+    if isinstance(v, float) and math.isnan(v):
+        return "-"
+    text = f"{v:.{DIGITS}g}"
+    return "0" if text == "-0" else text
+
+
+def _scalar_text(v, error=False) -> str:
+    if v is None:
+        return ""
+    if error:
+        return str(v)
+    if isinstance(v, bool):
+        return "TRUE" if v else "FALSE"
+    if isinstance(v, (int, float)):
+        return _number(float(v))
+    return json.dumps(str(v), ensure_ascii=False)
+
+
+def summarise(values) -> tuple:
+    """``(n, first, last, min, max, mean)`` of a range's cells: n counts every cell, the others its numbers
+    (NaN when it has none; first and last are the first and last cells when they are numbers)."""
+    nums = [float(v) for v in values if isinstance(v, (int, float)) and not isinstance(v, bool)]
+    nan = float("nan")
+
+    def num(v):
+        return float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else nan
+
+    if not nums:
+        return (len(values), nan, nan, nan, nan, nan)
+    return (len(values), num(values[0]), num(values[-1]), min(nums), max(nums), math.fsum(nums) / len(nums))
+
+
+# --------------------------------------------------------------------------- reading
+def _workbook_bytes(path: Path) -> bytes:
+    """The workbook ``evbook build`` writes for a vehicle file, in memory."""
+    inp = load(path)
+    models = compute_models(inp)
+    data, _ = render(inp, models.results, models.dynamic, models.derived, models.studies, models.acceleration,
+                     models.cycles)
+    return data
+
+
+def values_of(source, data: bytes | None = None) -> Values:
+    """The named results of a vehicle file, a workbook or a snapshot file.
+
+    Parameters
+    ----------
+    source : str or os.PathLike
+        A vehicle file (``.yaml``/``.yml``: built in memory), an evbook workbook (``.xlsx``: every formula
+        recomputed by xleval over its constants) or a snapshot (``.tsv``, read as written).
+    data : bytes, optional
+        The workbook's bytes if already read (``source`` then only names it).
+
+    Raises
+    ------
+    InputError, UnreadableWorkbook, SnapshotError
+        One line naming the file and what is wrong (exit code 2).
+    """
+    path = Path(source)
+    suffix = path.suffix.lower()
+    if data is None and suffix in SNAPSHOT_SUFFIXES:
+        try:
+            text = path.read_text(encoding="utf-8")
+        except (OSError, UnicodeDecodeError) as exc:
+            raise SnapshotError(f"{path}: cannot read the snapshot ({exc})") from None
+        return parse_snapshot(text, str(source))
+    if data is None and suffix in YAML_SUFFIXES:
+        data = _workbook_bytes(path)
+    elif data is None and suffix != ".xlsx":
+        raise EvbookError(f"{path}: not a vehicle file (.yaml, .yml), workbook (.xlsx) or snapshot (.tsv)")
+    return _values_of_workbook(path, data)
+
+
+def _values_of_workbook(path: Path, data: bytes | None) -> Values:
+    wb = open_workbook(path, data=data, snapshot=True)
+    if "checks_master" not in wb.defined_names:
+        raise UnreadableWorkbook(f"{path}: not an evbook workbook (no checks_master defined name)")
+    cells = _read_cells(path, wb)
+    try:
+        computed = _xleval_values(cells, wb)
+    except xleval.Unsupported as exc:     # a formula evbook never writes (typed in by hand)
+        raise UnreadableWorkbook(f"{path}: a formula beyond xleval ({exc}); see evbook check --engine "
+                                 "libreoffice") from None
+    record = read_record(wb)
+    python = record.python if record is not None else {}
+    out = Values(str(path))
+    try:
+        raw, raw_cells = read_raw(wb, path.name)
+        out.typed, out.typed_cells = flatten(raw), cells_by_key(raw_cells)
+    except EvbookError:
+        out.typed = {}
+    typed_by_name = {}
+    for key, value in (out.typed or {}).items():
+        if "[" not in key and value is not None:
+            typed_by_name[key.replace(".", "_")] = show(value)
+    units = _units(cells.values)
+
+    def value(cell):
+        v = computed[cell] if cell in cells.formulas else cells.values.get(cell)
+        return None if v == "" else v
+
+    for name in sorted(cells.names, key=lambda n: (n.lower(), n)):
+        area = name_area(wb, name)
+        if area is None:
+            continue
+        first = f"{letter(area.first_col - 1)}{area.first_row}"
+        addrs = [f"{letter(c - 1)}{r}" for r in range(area.first_row, area.last_row + 1)
+                 for c in range(area.first_col, area.last_col + 1)]
+        ref = first if len(addrs) == 1 else f"{first}:{addrs[-1]}"
+        head = (area.sheet, first)
+        if first in python.get(area.sheet, ()):
+            kind = "python"
+        elif area.sheet == SHEET_INPUTS or head not in cells.formulas:
+            kind = "input"
+        else:
+            kind = "formula"
+        unit = units.get(name, "")
+        if len(addrs) == 1:
+            v = value(head)
+            err = engines.is_error(v)
+            nv = NamedValue(name, kind, str(v) if err else v, unit, f"{area.sheet}!{ref}",
+                            typed_by_name.get(name, "") if kind == "input" else "", error=err)
+        else:
+            nv = NamedValue(name, kind, summarise([value((area.sheet, a)) for a in addrs]), unit,
+                            f"{area.sheet}!{ref}", is_range=True)
+        out.names[name] = nv
+    return out
+
+
+def _units(values: dict) -> dict:
+    """``{name: unit}`` from the Names sheet."""
+    out = {}
+    r = NAMES.first_row + 1                     # 1-based row of the first name
+    name_col, unit_col = letter(NAMES.name), letter(NAMES.unit)
+    while (name := values.get((SHEET_NAMES, f"{name_col}{r}"))) is not None:
+        unit = values.get((SHEET_NAMES, f"{unit_col}{r}"))
+        if isinstance(unit, str):
+            out[str(name)] = unit
+        r += 1
+    return out
+
+
+# --------------------------------------------------------------------------- the snapshot file
+def snapshot_text(values: Values) -> str:
+    """The snapshot file of `values`: comment lines, the column line, one tab-separated line per name."""
+    lines = [_HEADER.rstrip("\n"), "\t".join(COLUMNS)]
+    lines += [v.line() for v in values.names.values()]
+    return "\n".join(lines) + "\n"
+
+
+_RANGE = re.compile(r"^n=(\d+) first=(\S+) last=(\S+) min=(\S+) max=(\S+) mean=(\S+)$")
+
+
+def _parse_number(text: str) -> float:
+    return float("nan") if text == "-" else float(text)
+
+
+def _parse_value(text: str):
+    """(value, is_range, error) of a value column."""
+    if text == "":
+        return None, False, False
+    if text in ("TRUE", "FALSE"):
+        return text == "TRUE", False, False
+    if text.startswith('"'):
+        v = json.loads(text)
+        if not isinstance(v, str):
+            raise ValueError(f"text must be a JSON string, not {text!r}")
+        return v, False, False
+    if text.startswith("#"):
+        return text, False, True
+    m = _RANGE.match(text)
+    if m:
+        return (int(m.group(1)), *(_parse_number(g) for g in m.groups()[1:])), True, False
+    v = float(text)
+    if not math.isfinite(v):
+        raise ValueError(f"not a finite number: {text!r}")
+    return v, False, False
+
+
+def parse_snapshot(text: str, label: str = "snapshot") -> Values:
+    """Read a snapshot file written by :func:`snapshot_text`; SnapshotError names the line that is wrong."""
+    out = Values(label)
+    seen_columns = False
+    for n, line in enumerate(text.splitlines(), 1):
+        if not line.strip() or line.startswith("#"):
+            continue
+        parts = line.split("\t")
+        if not seen_columns:
+            if tuple(parts) != COLUMNS:
+                raise SnapshotError(f"{label}:{n}: expected the column line {' '.join(COLUMNS)!r} "
+                                    f"(tab-separated), got {line[:60]!r}")
+            seen_columns = True
+            continue
+        try:
+            if len(parts) != len(COLUMNS):
+                raise ValueError(f"expected {len(COLUMNS)} tab-separated fields, got {len(parts)}")
+            name, kind, value, unit, cell, typed = parts
+            if kind not in KINDS:
+                raise ValueError(f"kind must be one of {', '.join(KINDS)}, not {kind!r}")
+            if name in out.names:
+                raise ValueError(f"name {name} listed twice")
+            v, is_range, error = _parse_value(value)
+        except ValueError as exc:
+            raise SnapshotError(f"{label}:{n}: {' '.join(str(exc).split())}") from None
+        out.names[name] = NamedValue(name, kind, v, unit, cell, typed, is_range, error)
+    if not seen_columns:
+        raise SnapshotError(f"{label}: not an evbook snapshot (no column line {' '.join(COLUMNS)!r})")
+    return out
+
+
+def _same(a, b, rtol: float) -> bool:
+    if isinstance(a, tuple) and isinstance(b, tuple):
+        return len(a) == len(b) and all(_same(x, y, rtol) for x, y in zip(a, b))
+    if isinstance(a, bool) or isinstance(b, bool):
+        return a is b
+    if isinstance(a, (int, float)) and isinstance(b, (int, float)):
+        if math.isnan(a) or math.isnan(b):
+            return math.isnan(a) and math.isnan(b)
+        return a == b or abs(a - b) <= rtol * max(abs(a), abs(b))
+    return a == b
+
+
+def snapshot_differences(old: Values, new: Values, rtol: float = 1e-9) -> list[str]:
+    """One line per name whose line differs (value beyond `rtol`, kind, unit, cell or typed value), added or
+    removed. Numbers are compared to `rtol` because the file rounds them to :data:`DIGITS` digits."""
+    out = []
+    for name in sorted(set(old.names) | set(new.names), key=lambda n: (n.lower(), n)):
+        a, b = old.names.get(name), new.names.get(name)
+        if a is None:
+            out.append(f"{name}: added ({b.kind}, {b.value_text()} {b.unit}, {b.cell})".replace(" ,", ","))
+            continue
+        if b is None:
+            out.append(f"{name}: removed (was {a.value_text()} {a.unit})".replace(" )", ")"))
+            continue
+        what = []
+        if not (_same(a.value, b.value, rtol) and a.is_range == b.is_range and a.error == b.error):
+            what.append(f"value {a.value_text()} → {b.value_text()}" + (f" {b.unit}" if b.unit else ""))
+        for attr in ("kind", "unit", "cell", "typed"):
+            if getattr(a, attr) != getattr(b, attr):
+                what.append(f"{attr} {getattr(a, attr) or '(none)'} → {getattr(b, attr) or '(none)'}")
+        if what:
+            out.append(f"{name}: " + "; ".join(what))
+    return out
+
+
+def check_snapshot(snapshot_path, source, rtol: float = 1e-9) -> list[str]:
+    """The differences between a committed snapshot and the fresh results of `source` (empty: up to date).
+
+    A missing snapshot file is one difference (it has to be written)."""
+    snapshot_path = Path(snapshot_path)
+    if not snapshot_path.exists():
+        return [f"{snapshot_path}: no snapshot (write it with evbook snapshot {source} -o {snapshot_path})"]
+    committed = values_of(snapshot_path) if snapshot_path.suffix.lower() in SNAPSHOT_SUFFIXES else None
+    if committed is None:
+        raise SnapshotError(f"{snapshot_path}: a snapshot file ends in .tsv")
+    return snapshot_differences(committed, values_of(source), rtol)
+
+
+def default_snapshot_path(source) -> Path:
+    """``vehicle.values.tsv`` beside ``vehicle.yaml`` (or ``book.xlsx``)."""
+    p = Path(source)
+    return p.with_name(p.stem + ".values.tsv")
+
+
+# --------------------------------------------------------------------------- git diff textconv
+def textconv(path) -> str:
+    """What ``git diff`` shows for a workbook: its snapshot; for a file that cannot be read, one line saying so.
+
+    Never raises for a bad file (git aborts the diff when a textconv command fails).
+    """
+    try:
+        return snapshot_text(values_of(path, data=_read_bytes(path)))
+    except EvbookError as exc:
+        return f"# evbook textconv: {' '.join(str(exc).split())}\n"
+    except Exception as exc:          # any failure on a file from git: one line, never a traceback
+        return f"# evbook textconv: {path}: cannot read the workbook ({type(exc).__name__}: " \
+               f"{' '.join(str(exc).split())})\n"
+
+
+def _read_bytes(path) -> bytes:
+    """The file's bytes, within the limit of a workbook's size (checked before reading it all)."""
+    with open_regular(Path(path), "workbook", MAX_XLSX_BYTES, error=UnreadableWorkbook) as fh:
+        return fh.read(MAX_XLSX_BYTES + 1)
