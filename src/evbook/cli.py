@@ -255,6 +255,86 @@ def textconv(book: Path):
     sys.exit(0)
 
 
+def _review_options(f):
+    """The options evbook review and evbook review-repo share."""
+    for opt in reversed([
+        click.option("--format", "fmt", type=click.Choice(["text", "markdown", "json"]), default="text",
+                     show_default=True, help="What to print on standard output."),
+        click.option("--markdown", "markdown_out", type=click.Path(dir_okay=False, path_type=Path), default=None,
+                     help="Also write the markdown report to this file (e.g. for a pull-request comment)."),
+        click.option("--json", "json_out", type=click.Path(dir_okay=False, path_type=Path), default=None,
+                     help="Also write the JSON report (with its schema_version) to this file."),
+        click.option("--max-bytes", type=click.IntRange(min=1000), default=None,
+                     help="Bound of the markdown report in UTF-8 bytes, whole table rows only, the least important "
+                          "parts cut first (default 60000: a pull-request comment holds 65,536 characters)."),
+        click.option("--fail-on", "fail_on", multiple=True,
+                     help="What makes the exit code 1, comma-separated or repeated: regressions (default: a verdict "
+                          "turned FAIL, MISSED or STALE, or went away), verdicts (any verdict changed), inputs, "
+                          "outputs (a headline output beyond its tolerance), any, never."),
+        click.option("--tolerances", "tol_file", type=click.Path(dir_okay=False, path_type=Path), default=None,
+                     help="Tolerance file (YAML: default, units, names, each {abs: X, rel: Y}); review-repo reads "
+                          "evbook-tolerances.yaml at the repository root when there is one."),
+        click.option("--tol", "tol_specs", multiple=True,
+                     help="A tolerance: NAME=abs:X,rel:Y, unit:UNIT=abs:X or default=rel:Y (repeatable; after "
+                          "the file). Default rel 1e-6, abs 0: changed when |new - old| > abs + rel*|old|."),
+    ]):
+        f = opt(f)
+    return f
+
+
+def _review_setup(fail_on, tol_file, tol_specs, root=None):
+    from .verify.review import Tolerances, parse_fail_on
+
+    chosen = parse_fail_on(fail_on)
+    if tol_file is None and root is not None and (root / "evbook-tolerances.yaml").is_file():
+        tol_file = root / "evbook-tolerances.yaml"
+    tolerances = Tolerances.from_file(tol_file) if tol_file is not None else Tolerances()
+    for spec in tol_specs:
+        tolerances.add_option(spec)
+    return chosen, tolerances
+
+
+def _emit(fmt, text_of, markdown_out, json_out):
+    from .io.safefile import write_text_file
+
+    for path, kind in ((markdown_out, "markdown"), (json_out, "json")):
+        if path is not None:
+            write_text_file(text_of(kind), path, force=True)
+    click.echo(text_of(fmt), nl=False)
+
+
+@main.command()
+@click.argument("old", type=click.Path(dir_okay=False, path_type=Path))
+@click.argument("new", type=click.Path(dir_okay=False, path_type=Path))
+@_review_options
+def review(old: Path, new: Path, fmt, markdown_out, json_out, max_bytes, fail_on, tol_file, tol_specs):
+    """What changed between two versions of a vehicle, in the order a reviewer reads it.
+
+    OLD and NEW: vehicle files (YAML, built in memory), workbooks (every formula recomputed) or snapshots
+    (.values.tsv). The report: (a) verdicts that changed, with their margins, (b) inputs typed differently,
+    (c) headline outputs old → new, Δ, Δ %, (d) every other named result that changed, (e) names added,
+    removed or moved. Exit 0, or 1 per --fail-on, 2 on bad input.
+    """
+    from .verify.review import DEFAULT_MAX_BYTES, exit_code, render_json, render_markdown, render_text, review as rv
+    from .verify.values import values_of
+
+    try:
+        chosen, tolerances = _review_setup(fail_on, tol_file, tol_specs)
+        r = rv(values_of(old), values_of(new), tolerances)
+        bound = max_bytes or DEFAULT_MAX_BYTES
+
+        def text_of(kind):
+            if kind == "markdown":
+                return render_markdown(r, chosen, bound)
+            if kind == "json":
+                return render_json(r, chosen)
+            return render_text(r, chosen)
+        _emit(fmt, text_of, markdown_out, json_out)
+    except EvbookError as exc:
+        _fail(exc)
+    sys.exit(exit_code(r, chosen))
+
+
 @main.command()
 @click.argument("text", nargs=-1, required=True)
 @click.option("--year", type=int, default=2022, show_default=True, help="Model year of the EPA test car list.")

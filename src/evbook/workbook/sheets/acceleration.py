@@ -3,7 +3,7 @@
 One block per ``requirements.acceleration`` target: the simulated time
 ``acceleration_<from>_<to>_time`` [s], the margin and PASS/FAIL (live formulas
 over the target's input cell ``acceleration_<from>_<to>_target`` on the Inputs
-sheet), and the smallest battery power [kW] and torque scale [-] that meet it (root finding, :mod:`evbook.physics.derive`).
+sheet; named ``req_margin_<name>`` and ``req_status_<name>`` like every verdict of the sheet), and the smallest battery power [kW] and torque scale [-] that meet it (root finding, :mod:`evbook.physics.derive`).
 The top speed, gear-ratio window and gradeability of every vehicle are in the
 derived block (:mod:`.derived`). The motor blocks and the targets are input
 cells on the Inputs sheet (:func:`evbook.workbook.sheets.inputs.write_powertrain_inputs`),
@@ -56,8 +56,10 @@ def write_acceleration(w, row: int) -> int:
         margin = t.within - res.time if _num(res.time) else "n/a"
         b.formula(ws, row, c.margin, f'=IF(ISNUMBER({t.name}),{cell(row, c.target)}-{t.name},"n/a")', margin,
                   b.f_formula if _num(margin) else b.f_formula_gen)
+        b.define(f"req_margin_{t.name}", SHEET_REQ, row, c.margin, unit="s")
         b.formula(ws, row, c.status, f'=IF(AND(ISNUMBER({t.name}),N({cell(row, c.margin)})>=0),"PASS","FAIL")',
                   "PASS" if res.passed else "FAIL", b.f_check)
+        b.define(f"req_status_{t.name}", SHEET_REQ, row, c.status, unit="PASS/FAIL")
         b.colour_status(ws, row, c.status)
         ws.write_string(row, c.candidate_is, f"traction limited {res.traction_limited_share:.0%} of the time"
                         if _num(res.traction_limited_share) else res.reason, b.f_name)
@@ -86,8 +88,10 @@ def write_acceleration(w, row: int) -> int:
             m = cand_v - v * scale if _num(v) else "n/a"
             b.formula(ws, row, c.margin, f'=IF(ISNUMBER({name}),{cell(row, c.candidate)}-{name},"n/a")', m,
                       b.f_formula if _num(m) else b.f_formula_gen)
+            b.define(f"req_margin_{name}", SHEET_REQ, row, c.margin, unit=unit)
             b.formula(ws, row, c.status, f'=IF(AND(ISNUMBER({name}),N({cell(row, c.margin)})>=0),"PASS","FAIL")',
                       "PASS" if _num(m) and m >= 0 else "FAIL", b.f_check)
+            b.define(f"req_status_{name}", SHEET_REQ, row, c.status, unit="PASS/FAIL")
             b.colour_status(ws, row, c.status)
             ws.write_string(row, c.candidate_is, text, b.f_name)
             row += 1
