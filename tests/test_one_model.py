@@ -75,6 +75,8 @@ def test_every_powertrain_has_the_paper_vehicles_outputs(matrix):
     per_axle = {"peak_front_motor_torque", "peak_rear_motor_torque"}
     target_names = {f"acceleration_{a}_{b}_{what}" for a, b in (("0mph", "60mph"), ("50mph", "70mph"))
                     for what in ("time", "required_battery_power", "required_torque_scale")}
+    # each target's rows carry their margin and verdict as names too, like every verdict of the Requirements sheet
+    target_names |= {f"req_{part}_{name}" for name in target_names for part in ("margin", "status")}
     for (form, axle, targets), names in matrix.items():
         expected = set(paper) | (per_axle if axle == "all" else set()) | (target_names if targets else set())
         assert names == expected, (form, axle, targets, sorted(names ^ expected))

@@ -283,9 +283,9 @@ def _review_options(f):
 
 
 def _review_setup(fail_on, tol_file, tol_specs, root=None):
-    from .verify.review import Tolerances, parse_fail_on
+    from .verify.review import DEFAULT_FAIL_ON, REPO_FAIL_ON, Tolerances, parse_fail_on
 
-    chosen = parse_fail_on(fail_on)
+    chosen = parse_fail_on(fail_on, REPO_FAIL_ON if root is not None else DEFAULT_FAIL_ON)
     if tol_file is None and root is not None and (root / "evbook-tolerances.yaml").is_file():
         tol_file = root / "evbook-tolerances.yaml"
     tolerances = Tolerances.from_file(tol_file) if tol_file is not None else Tolerances()
@@ -333,6 +333,40 @@ def review(old: Path, new: Path, fmt, markdown_out, json_out, max_bytes, fail_on
     except EvbookError as exc:
         _fail(exc)
     sys.exit(exit_code(r, chosen))
+
+
+@main.command("review-repo")
+@click.option("--base", default="origin/main", show_default=True,
+              help="The git ref to compare with (a branch, tag or commit).")
+@click.option("--repo", "repo", type=click.Path(file_okay=False, path_type=Path), default=Path("."),
+              show_default=True, help="A folder of the git working tree.")
+@_review_options
+def review_repo(base: str, repo: Path, fmt, markdown_out, json_out, max_bytes, fail_on, tol_file, tol_specs):
+    """Compare every vehicle file (YAML) and evbook workbook of a git working tree with the same file at --base.
+
+    Both sides are computed in a temporary folder (the base tree from git archive); one report for all:
+    vehicles added, removed, changed (each with the evbook review report) and unchanged, and committed
+    snapshots (<name>.values.tsv) that are stale. This is what a CI job runs. Exit 0, 1 per --fail-on
+    (default regressions,snapshots), 2 when a vehicle cannot be computed or git fails.
+    """
+    from .verify.repo import render_repo_json, render_repo_markdown, render_repo_text, review_repo as run
+    from .verify.review import DEFAULT_MAX_BYTES
+
+    try:
+        chosen, tolerances = _review_setup(fail_on, tol_file, tol_specs, root=repo)
+        r = run(repo, base, tolerances)
+        bound = max_bytes or DEFAULT_MAX_BYTES
+
+        def text_of(kind):
+            if kind == "markdown":
+                return render_repo_markdown(r, chosen, bound)
+            if kind == "json":
+                return render_repo_json(r, chosen)
+            return render_repo_text(r, chosen)
+        _emit(fmt, text_of, markdown_out, json_out)
+    except EvbookError as exc:
+        _fail(exc)
+    sys.exit(r.exit_code(chosen))
 
 
 @main.command()

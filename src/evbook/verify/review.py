@@ -63,10 +63,13 @@ FAIL_ON = {
     "verdicts": "any verdict changed (also FAIL -> PASS)",
     "inputs": "an input is typed differently",
     "outputs": "a headline output changed beyond its tolerance",
-    "any": "anything in the report (verdicts, inputs, results beyond tolerance, structure)",
+    "snapshots": "a committed snapshot (<name>.values.tsv) no longer matches its vehicle (review-repo)",
+    "any": "anything in the report (verdicts, inputs, results beyond tolerance, structure, stale snapshots)",
     "never": "nothing: always exit 0 (report only)",
 }
 DEFAULT_FAIL_ON = ("regressions",)
+#: The default of ``evbook review-repo``: a stale committed snapshot fails too.
+REPO_FAIL_ON = ("regressions", "snapshots")
 
 #: Markdown bound: a pull-request comment holds at most 65,536 characters; a UTF-8 byte is at most one
 #: character, and 5,536 are left for the sticky comment's marker and a heading.
@@ -207,10 +210,10 @@ def _tolerance(data, where: str, base: Tolerance) -> Tolerance:
     return Tolerance(**out)
 
 
-def parse_fail_on(values) -> tuple:
+def parse_fail_on(values, default=DEFAULT_FAIL_ON) -> tuple:
     """The chosen parts of ``--fail-on`` (comma-separated or repeated)."""
     out = []
-    for v in values or DEFAULT_FAIL_ON:
+    for v in values or default:
         for part in str(v).split(","):
             part = part.strip()
             if part not in FAIL_ON:
@@ -295,7 +298,7 @@ class Review:
                 "inputs": bool(self.inputs), "outputs": bool(self.headline),
                 "any": bool(self.verdicts or self.inputs or self.headline or self.other or self.added
                             or self.removed or self.moved),
-                "never": False}
+                "snapshots": False, "never": False}
 
     def failed_on(self, fail_on) -> list:
         parts = self.parts()
