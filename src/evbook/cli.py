@@ -92,7 +92,7 @@ def build(input_file: Path | None, from_book: Path | None, output: Path | None, 
 
 
 @main.command()
-@click.argument("book", type=click.Path(dir_okay=False, path_type=Path))
+@click.argument("books", nargs=-1, required=True, type=click.Path(dir_okay=False, path_type=Path))
 @click.option("--engine", type=click.Choice(["auto", "xleval", "libreoffice", "gnumeric", "formulas"]),
               default="auto", show_default=True,
               help="Engine that recalculates every formula from the file's constants: xleval (auto; evbook's fast "
@@ -101,21 +101,34 @@ def build(input_file: Path | None, from_book: Path | None, output: Path | None, 
                    "pure-Python formulas package.")
 @click.option("--rtol", type=click.FloatRange(min=0), default=1e-9, show_default=True,
               help="Relative tolerance of the comparisons.")
-def check(book: Path, engine: str, rtol: float):
+def check(books: tuple, engine: str, rtol: float):
     """What changed in a workbook since its build: inputs typed differently, stale results, problems.
 
     Formulas are compared by meaning with those this workbook's build wrote, recalculated with an
     independent engine and compared with the cached values and the Python model.
-    Exit 0 when all agree, 1 when results are stale or something disagrees, 2 when the file cannot be read.
+    Exit 0 when all agree, 1 when results are stale or something disagrees, 2 when the file cannot be read
+    (with several workbooks: the highest of their codes, each reported).
     """
     from .verify.check import check_workbook
 
-    try:
-        report = check_workbook(book, engine=engine, rtol=rtol)
-    except EvbookError as exc:
-        _fail(exc)
-    click.echo(report.text())
-    sys.exit(0 if report.ok else 1)
+    if len(books) == 1:
+        try:
+            report = check_workbook(books[0], engine=engine, rtol=rtol)
+        except EvbookError as exc:
+            _fail(exc)
+        click.echo(report.text())
+        sys.exit(0 if report.ok else 1)
+    code = 0
+    for book in books:
+        try:
+            report = check_workbook(book, engine=engine, rtol=rtol)
+        except EvbookError as exc:
+            click.echo(f"evbook: error: {_one_line(exc)}", err=True)
+            code = max(code, exc.exit_code)
+            continue
+        click.echo(report.text())
+        code = max(code, 0 if report.ok else 1)
+    sys.exit(code)
 
 
 @main.command()
@@ -195,7 +208,10 @@ def diff(old: Path, new: Path, rtol: float, fmt: str, max_rows: int | None, writ
               help="Write nothing: exit 1 when a snapshot no longer matches its source, one line per difference.")
 @click.option("--rtol", type=click.FloatRange(min=0), default=1e-9, show_default=True,
               help="With --check: relative tolerance of numbers (the file keeps 12 significant digits).")
-def snapshot(sources: tuple, output: Path | None, check_only: bool, rtol: float):
+@click.option("--hook", is_flag=True,
+              help="As a pre-commit hook: skip files that are not vehicle files (no vehicle: block), exit 1 when a "
+                   "snapshot was written (a hook that changes a file fails, so that the change is reviewed).")
+def snapshot(sources: tuple, output: Path | None, check_only: bool, rtol: float, hook: bool):
     """Write the results of vehicles (YAML, or workbooks) by defined name as a text file to commit beside them.
 
     One tab-separated line per defined name, sorted: kind (input, formula, python), value recomputed (never a
@@ -208,7 +224,11 @@ def snapshot(sources: tuple, output: Path | None, check_only: bool, rtol: float)
     if output is not None and len(sources) > 1:
         _fail(EvbookError("-o names one snapshot file: give one source, or none of -o for <name>.values.tsv "
                           "beside each"))
-    stale = 0
+    stale = written = 0
+    if hook:
+        from .verify.repo import vehicle_paths
+
+        sources = tuple(Path(p) for p in vehicle_paths(Path("."), [str(p) for p in sources]))
     try:
         for source in sources:
             target = output or default_snapshot_path(source)
@@ -234,10 +254,11 @@ def snapshot(sources: tuple, output: Path | None, check_only: bool, rtol: float)
                 click.echo(f"{target}: up to date")
                 continue
             write_text_file(text, target, force=True, inputs=[("source", Path(source))])
+            written += 1
             click.echo(f"wrote {target} ({text.count(chr(10)) - 5} names)")
     except EvbookError as exc:
         _fail(exc)
-    sys.exit(1 if stale else 0)
+    sys.exit(1 if stale or (hook and written) else 0)
 
 
 @main.command()

@@ -209,8 +209,8 @@ def review_repo(root, base: str = "origin/main", tolerances: Tolerances | None =
             entry.review = review(old[0], new[0], tolerances)
             entry.review.old, entry.review.new = f"{base}:{p}", p
             entry.status = "changed" if entry.review.changed else "unchanged"
-        if new is not None and new[0] is not None:
-            snap = default_snapshot_path(root / p)
+        if new is not None and new[0] is not None and Path(p).suffix.lower() in (".yaml", ".yml"):
+            snap = default_snapshot_path(root / p)      # a workbook beside it shares the stem: the YAML's snapshot
             if snap.is_file():
                 entry.snapshot = str(snap.relative_to(root))
                 try:

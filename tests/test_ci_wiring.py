@@ -1,0 +1,209 @@
+"""The CI wiring as shipped: the workflow's review step and the pre-commit hooks, run on a real git repository.
+
+The repository is made here: the F-150 template, its workbook (evbook build) and its snapshot committed on
+main; a branch then types another battery mass (snapshot refreshed), another flips verdicts through the cruise
+speed, a third forgets the snapshot. The review step's script is read from ``.github/workflows/evbook.yml``
+and run as GitHub runs it (bash -eo pipefail, ``$GITHUB_OUTPUT``), so the file and this test cannot drift
+apart; the hooks' entries and file patterns come from ``.pre-commit-hooks.yaml``. Expected values: the edits
+typed, and the paper's eqs. 2-4 by hand for the relative change of the cruise power.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import shlex
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+WORKFLOW = ROOT / ".github" / "workflows" / "evbook.yml"
+HOOKS = ROOT / ".pre-commit-hooks.yaml"
+TEMPLATE = ROOT / "templates" / "f150.yaml"
+LB, FT, MPH = 0.45359237, 0.3048, 0.44704
+RHO = 0.00236 * LB * 9.80665 / FT / FT ** 3
+
+pytestmark = pytest.mark.skipif(shutil.which("git") is None, reason="git is not installed")
+
+
+def wheel_power(speed_mph: float) -> float:
+    """eq. 4 on flat road, (D_A + R_x) V [W], for the F-150 with its 1000 lb battery (eqs. 2 and 3)."""
+    v = speed_mph * MPH
+    return (0.5 * RHO * v ** 2 * 0.45 * 34 * FT ** 2 + 0.015 * 5000 * LB * 9.80665) * v
+
+
+def git(repo: Path, *args: str) -> str:
+    env = {**os.environ, "GIT_AUTHOR_NAME": "t", "GIT_AUTHOR_EMAIL": "t@example.org", "GIT_COMMITTER_NAME": "t",
+           "GIT_COMMITTER_EMAIL": "t@example.org"}
+    return subprocess.run(["git", "-C", str(repo), *args], check=True, capture_output=True, text=True, env=env).stdout
+
+
+@pytest.fixture(scope="module")
+def evbook_env(tmp_path_factory):
+    """PATH with an ``evbook`` command of this checkout first, as ``pip install .`` would give."""
+    bin_dir = tmp_path_factory.mktemp("bin")
+    exe = bin_dir / "evbook"
+    exe.write_text(f"#!/bin/sh\nexec {shlex.quote(sys.executable)} -c 'import sys; from evbook.cli import main; "
+                   f"sys.argv[0] = \"evbook\"; main()' \"$@\"\n")
+    exe.chmod(0o755)
+    return {**os.environ, "PATH": f"{bin_dir}{os.pathsep}{os.environ['PATH']}",
+            "PYTHONPATH": os.pathsep.join([str(ROOT / "src"), os.environ.get("PYTHONPATH", "")]).rstrip(os.pathsep)}
+
+
+def run(cmd, cwd, env, check=True):
+    done = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True)
+    if check and done.returncode not in (0, 1):
+        raise AssertionError(f"{cmd}: exit {done.returncode}\n{done.stdout}\n{done.stderr}")
+    return done
+
+
+@pytest.fixture(scope="module")
+def origin(tmp_path_factory, evbook_env):
+    """A repository with the F-150 YAML, its workbook and its snapshot on main."""
+    repo = tmp_path_factory.mktemp("vehicles")
+    git(repo, "init", "-q", "-b", "main")
+    (repo / "vehicles").mkdir()
+    shutil.copyfile(TEMPLATE, repo / "vehicles" / "f150.yaml")
+    shutil.copyfile(HOOKS, repo / ".pre-commit-hooks.yaml")          # a YAML file that is no vehicle
+    run(["evbook", "build", "vehicles/f150.yaml", "-o", "vehicles/f150.xlsx"], repo, evbook_env)
+    assert run(["evbook", "snapshot", "vehicles/f150.yaml"], repo, evbook_env).returncode == 0
+    git(repo, "add", ".")
+    git(repo, "commit", "-q", "-m", "F-150")
+    return repo
+
+
+def branch(origin: Path, tmp_path: Path, edit: tuple | None, refresh: bool) -> Path:
+    """A clone of `origin` on a branch with `edit` (old, new) typed into the YAML, the snapshot refreshed or not."""
+    repo = tmp_path / "clone"
+    subprocess.run(["git", "clone", "-q", str(origin), str(repo)], check=True)
+    git(repo, "checkout", "-q", "-b", "change")
+    if edit:
+        path = repo / "vehicles" / "f150.yaml"
+        text = path.read_text()
+        assert edit[0] in text
+        path.write_text(text.replace(*edit))
+    return repo
+
+
+def workflow_step(step_id: str) -> dict:
+    doc = yaml.safe_load(WORKFLOW.read_text())
+    assert "pull_request" in (doc.get("on") or doc.get(True))           # YAML 1.1 reads the key on as True
+    return next(s for s in doc["jobs"]["evbook"]["steps"] if s.get("id") == step_id)
+
+
+def run_step(step_id: str, repo: Path, env: dict, base_ref="main") -> dict:
+    """Run a workflow step's script as GitHub does; returns its $GITHUB_OUTPUT as a dict."""
+    step = workflow_step(step_id)
+    out = repo / ".github_output"
+    out.write_text("")
+    step_env = {k: str(v).replace("${{ github.base_ref }}", base_ref) for k, v in (step.get("env") or {}).items()}
+    assert "${{" not in step["run"]
+    done = subprocess.run(["bash", "--noprofile", "--norc", "-eo", "pipefail", "-c", step["run"]], cwd=repo,
+                          env={**env, **step_env, "GITHUB_OUTPUT": str(out)}, capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    return dict(line.split("=", 1) for line in out.read_text().splitlines() if "=" in line)
+
+
+def vehicle_rows(md: str, vehicle: str) -> list:
+    """The table rows of `vehicle`'s part of the repository report, in order."""
+    part = md.split(f"### `{vehicle}`", 1)[1].split("\n### ", 1)[0]
+    return [line for line in part.splitlines() if line.startswith("| `")]
+
+
+def test_workflow_review_step_reports_a_flipped_verdict_first(origin, tmp_path, evbook_env):
+    repo = branch(origin, tmp_path, ("cruise_speed: 80 mph", "cruise_speed: 110 mph"), refresh=True)
+    run(["evbook", "snapshot", "vehicles/f150.yaml"], repo, evbook_env)
+    outputs = run_step("review", repo, evbook_env)
+    assert outputs["code"] == "1"                       # --fail-on regressions (default): PASS -> FAIL
+    md = (repo / "evbook-report.md").read_text()
+    assert len(md.encode("utf-8")) <= 60_000
+    rows = vehicle_rows(md, "vehicles/f150.yaml")
+    kinds = ["verdict" if r.startswith("| `req_status") else "input" if r.startswith("| `requirements.")
+             else "output" for r in rows]
+    first_input, first_output = kinds.index("input"), kinds.index("output")
+    assert kinds[0] == "verdict" and all(k == "verdict" for k in kinds[:first_input])
+    assert first_input < first_output and kinds[first_input + 1:first_output] == []
+    assert rows[first_input].startswith("| `requirements.cruise_speed` | `80 mph` | `110 mph` |")
+    power = next(r for r in rows if r.startswith("| `cruise_motor_power`"))
+    assert rows.index(power) == first_output
+    assert f"{(wheel_power(110) / wheel_power(80) - 1) * 100:+.3g} %" in power
+    assert any(r.startswith("| `req_status_battery_power` | PASS | **FAIL** |") for r in rows)
+    doc = json.loads((repo / "evbook-report.json").read_text())
+    assert doc["schema_version"] == 1 and doc["tool"] == "evbook review-repo" and doc["exit_code"] == 1
+    assert {"base", "fail_on", "failed_on", "tolerances", "vehicles"} <= set(doc)
+    by_path = {v["path"]: v for v in doc["vehicles"]}
+    assert set(by_path) == {"vehicles/f150.yaml", "vehicles/f150.xlsx"}      # the hooks file is no vehicle
+    assert by_path["vehicles/f150.yaml"]["status"] == "changed"
+    assert by_path["vehicles/f150.xlsx"]["status"] == "unchanged"
+    assert by_path["vehicles/f150.yaml"]["snapshot"]["stale"] is False
+    review = by_path["vehicles/f150.yaml"]["review"]
+    assert {"verdicts", "inputs", "headline", "other", "structure", "counts"} <= set(review)
+
+
+def test_workflow_review_step_passes_a_typed_edit_unless_told(origin, tmp_path, evbook_env):
+    repo = branch(origin, tmp_path, ("  mass: 1000 lb", "  mass: 1500 lb"), refresh=True)
+    run(["evbook", "snapshot", "vehicles/f150.yaml"], repo, evbook_env)
+    assert run_step("review", repo, evbook_env)["code"] == "0"
+    md = (repo / "evbook-report.md").read_text()
+    rows = vehicle_rows(md, "vehicles/f150.yaml")
+    assert rows[0].startswith("| `battery.mass` | `1000 lb` | `1500 lb` |")
+    assert rows[1].startswith("| `cruise_motor_power` |")
+    # the same step with --fail-on inputs, as a team would set it in the workflow
+    step = workflow_step("review")
+    script = step["run"].replace("--format text", "--format text --fail-on inputs")
+    done = subprocess.run(["bash", "-eo", "pipefail", "-c", script], cwd=repo,
+                          env={**evbook_env, "BASE": "main", "GITHUB_OUTPUT": str(repo / ".o")},
+                          capture_output=True, text=True)
+    assert done.returncode == 0 and (repo / ".o").read_text().strip() == "code=1"
+
+
+def test_workflow_review_step_fails_on_a_stale_snapshot(origin, tmp_path, evbook_env):
+    repo = branch(origin, tmp_path, ("  mass: 1000 lb", "  mass: 1500 lb"), refresh=False)
+    assert run_step("review", repo, evbook_env)["code"] == "1"
+    doc = json.loads((repo / "evbook-report.json").read_text())
+    assert doc["failed_on"] == ["snapshots"]
+    snap = next(v for v in doc["vehicles"] if v["path"] == "vehicles/f150.yaml")["snapshot"]
+    assert snap["stale"] and any(d.startswith("battery_mass:") for d in snap["differences"])
+
+
+def hook(hook_id: str) -> dict:
+    return next(h for h in yaml.safe_load(HOOKS.read_text()) if h["id"] == hook_id)
+
+
+def run_hook(hook_id: str, repo: Path, env: dict):
+    """What ``pre-commit run HOOK --all-files`` runs: the entry with every tracked file its pattern matches."""
+    h = hook(hook_id)
+    files = [f for f in git(repo, "ls-files").splitlines() if re.search(h["files"], f)]
+    return run([*shlex.split(h["entry"]), *h.get("args", []), *files], repo, env)
+
+
+def test_snapshot_hook_rewrites_a_stale_snapshot_and_then_passes(origin, tmp_path, evbook_env):
+    repo = branch(origin, tmp_path, None, refresh=False)
+    snap = repo / "vehicles" / "f150.values.tsv"
+    assert run_hook("evbook-snapshot", repo, evbook_env).returncode == 0        # up to date
+    path = repo / "vehicles" / "f150.yaml"
+    path.write_text(path.read_text().replace("  mass: 1000 lb", "  mass: 1500 lb"))
+    done = run_hook("evbook-snapshot", repo, evbook_env)
+    assert done.returncode == 1 and f"wrote vehicles/f150.values.tsv" in done.stdout
+    assert "battery_mass\tinput\t" + f"{1500 * LB:.12g}" in snap.read_text()
+    assert run_hook("evbook-snapshot", repo, evbook_env).returncode == 0
+
+
+def test_check_hook_on_committed_workbooks(origin, tmp_path, evbook_env):
+    import openpyxl
+
+    repo = branch(origin, tmp_path, None, refresh=False)
+    done = run_hook("evbook-check", repo, evbook_env)
+    assert done.returncode == 0, done.stdout + done.stderr
+    book = repo / "vehicles" / "f150.xlsx"
+    wb = openpyxl.load_workbook(book)
+    wb["Inputs"]["C25"].value = 1500                     # battery.mass typed in, not rebuilt
+    wb.save(book)
+    done = run_hook("evbook-check", repo, evbook_env)
+    assert done.returncode == 1 and "battery.mass  1000 lb → 1500 lb" in done.stdout
