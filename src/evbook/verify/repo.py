@@ -14,6 +14,7 @@ from __future__ import annotations
 import io
 import json
 import os
+import re
 import subprocess
 import tarfile
 import tempfile
@@ -108,6 +109,21 @@ def _extract(root: Path, ref: str, dest: Path) -> list[str]:
     return names
 
 
+def _self_contained_and_same(a: Path, b: Path) -> bool:
+    """Two files with the same bytes that name no other file (a drive-cycle CSV could differ between the
+    sides): a workbook, or a vehicle file whose cycles are all bundled names."""
+    try:
+        if a.read_bytes() != b.read_bytes():
+            return False
+        if b.suffix.lower() == ".xlsx":
+            return True
+        data = yaml.safe_load(b.read_bytes())
+    except (OSError, yaml.YAMLError, UnicodeDecodeError):
+        return False
+    cycles = data.get("cycles") if isinstance(data, dict) else None
+    return all(isinstance(c, str) and re.fullmatch(r"[A-Za-z0-9_]+", c) for c in (cycles or []))
+
+
 @dataclass
 class VehicleEntry:
     """One vehicle of the report."""
@@ -185,8 +201,12 @@ def review_repo(root, base: str = "origin/main", tolerances: Tolerances | None =
         old_paths = vehicle_paths(base_tree, base_listed)
         new_paths = vehicle_paths(root, _working_tree_files(root))
         paths = sorted(set(old_paths) | set(new_paths))
-        jobs = [(p, str(base_tree / p)) for p in paths if p in old_paths] + \
-               [(p, str(root / p)) for p in paths if p in new_paths]
+        same = {p for p in set(old_paths) & set(new_paths) if _self_contained_and_same(base_tree / p, root / p)}
+        # a file identical on both sides gives identical results (the same evbook computes both): only the
+        # working tree's side is computed, and only for a snapshot to check
+        jobs = [(p, str(base_tree / p)) for p in paths if p in old_paths and p not in same] + \
+               [(p, str(root / p)) for p in paths if p in new_paths
+                and (p not in same or default_snapshot_path(root / p).is_file() and not p.endswith(".xlsx"))]
         n = workers or min(4, os.cpu_count() or 1)
         if n > 1 and len(jobs) > 1:
             with ProcessPoolExecutor(max_workers=n) as pool:
@@ -198,9 +218,13 @@ def review_repo(root, base: str = "origin/main", tolerances: Tolerances | None =
         old = got.get((p, True))
         new = got.get((p, False))
         entry = VehicleEntry(p, "changed")
+        if p in same:
+            entry.status = "unchanged"
         errors = [f"{side}: {res[1]}" for side, res in (("base", old), ("working tree", new)) if res and res[1]]
         if errors:
             entry.status, entry.error = "error", "; ".join(errors)
+        elif p in same:
+            pass
         elif old is None:
             entry.status = "added"
         elif new is None:
