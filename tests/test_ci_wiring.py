@@ -207,3 +207,36 @@ def test_check_hook_on_committed_workbooks(origin, tmp_path, evbook_env):
     wb.save(book)
     done = run_hook("evbook-check", repo, evbook_env)
     assert done.returncode == 1 and "battery.mass  1000 lb → 1500 lb" in done.stdout
+
+
+@pytest.mark.libreoffice
+def test_workflow_review_step_on_a_workbook_edited_in_libreoffice(origin, tmp_path, evbook_env):
+    """The committed workbook opened in LibreOffice, 1500 typed into the battery mass, saved (over UNO, as a user
+    would): its Python-computed verdicts turn STALE (a regression: exit 1), reported before the typed edit."""
+    from _lo import require_libreoffice
+    from _uno import find_uno_python
+
+    soffice = require_libreoffice()
+    py = find_uno_python()
+    if py is None:
+        if os.environ.get("CI") == "true":
+            pytest.fail("python3-uno is not installed (apt-get install python3-uno)", pytrace=False)
+        pytest.skip("python3-uno is not installed (apt-get install python3-uno)")
+    repo = branch(origin, tmp_path, None, refresh=False)
+    book = repo / "vehicles" / "f150.xlsx"
+    saved = tmp_path / "saved.xlsx"
+    job = tmp_path / "job.json"
+    job.write_text(json.dumps([{"book": str(book), "soffice": soffice, "edits": [["Inputs", "C25", 1500]],
+                                "xlsx": str(saved)}]))
+    done = subprocess.run([py, str(Path(__file__).with_name("_uno_edit.py")), str(job)], capture_output=True,
+                          text=True, timeout=900)
+    assert done.returncode == 0, done.stderr[-2000:]
+    shutil.copyfile(saved, book)
+    assert run_step("review", repo, evbook_env)["code"] == "1"
+    md = (repo / "evbook-report.md").read_text()
+    rows = vehicle_rows(md, "vehicles/f150.xlsx")
+    first_input = next(i for i, r in enumerate(rows) if r.startswith("| `battery.mass`"))
+    assert first_input > 0 and all("**STALE**" in r for r in rows[:first_input])
+    assert rows[first_input].startswith("| `battery.mass` | `1000 lb` | `1500 lb` |")
+    doc = json.loads((repo / "evbook-report.json").read_text())
+    assert doc["failed_on"] == ["regressions"]
