@@ -202,11 +202,30 @@ def test_check_hook_on_committed_workbooks(origin, tmp_path, evbook_env):
     done = run_hook("evbook-check", repo, evbook_env)
     assert done.returncode == 0, done.stdout + done.stderr
     book = repo / "vehicles" / "f150.xlsx"
+    shutil.copyfile(book, repo / "vehicles" / "copy.xlsx")       # a second workbook, left as built
+    git(repo, "add", "vehicles/copy.xlsx")
     wb = openpyxl.load_workbook(book)
     wb["Inputs"]["C25"].value = 1500                     # battery.mass typed in, not rebuilt
     wb.save(book)
-    done = run_hook("evbook-check", repo, evbook_env)
+    done = run_hook("evbook-check", repo, evbook_env)    # both workbooks in one call: the highest exit code
     assert done.returncode == 1 and "battery.mass  1000 lb → 1500 lb" in done.stdout
+    assert "vehicles/copy.xlsx: OK" in done.stdout and "vehicles/f150.xlsx: STALE" in done.stdout
+
+
+def test_review_repo_added_and_removed_vehicles_and_a_bad_base(origin, tmp_path, evbook_env):
+    repo = branch(origin, tmp_path, None, refresh=False)
+    shutil.copyfile(ROOT / "templates" / "env200_van.yaml", repo / "vehicles" / "van.yaml")
+    (repo / "vehicles" / "f150.xlsx").unlink()
+    done = run(["evbook", "review-repo", "--base", "origin/main", "--format", "json"], repo, evbook_env)
+    doc = json.loads(done.stdout)
+    assert {v["path"]: v["status"] for v in doc["vehicles"]} == {
+        "vehicles/f150.yaml": "unchanged", "vehicles/van.yaml": "added", "vehicles/f150.xlsx": "removed"}
+    assert done.returncode == 0                           # nothing of the default --fail-on
+    done = run(["evbook", "review-repo", "--base", "origin/main", "--fail-on", "any"], repo, evbook_env)
+    assert done.returncode == 1
+    done = run(["evbook", "review-repo", "--base", "no-such-branch"], repo, evbook_env, check=False)
+    assert done.returncode == 2 and done.stdout == ""
+    assert done.stderr.startswith("evbook: error: --base no-such-branch: not a commit") and done.stderr.count("\n") == 1
 
 
 @pytest.mark.libreoffice

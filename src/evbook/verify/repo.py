@@ -96,7 +96,11 @@ def _working_tree_files(root: Path) -> list[str]:
 
 def _extract(root: Path, ref: str, dest: Path) -> list[str]:
     """Extract the tree of `ref` into `dest` (``git archive``); return its file paths."""
-    _git(root, "rev-parse", "--verify", "--quiet", f"{ref}^{{commit}}")
+    try:
+        _git(root, "rev-parse", "--verify", "--quiet", f"{ref}^{{commit}}")
+    except RepoError:
+        raise RepoError(f"--base {ref}: not a commit, branch or tag of the repository at {root} (in CI, "
+                        "check out with fetch-depth: 0 so that the base branch is there)") from None
     data = _git(root, "archive", "--format=tar", ref, binary=True)
     names = []
     with tarfile.open(fileobj=io.BytesIO(data)) as tar:
