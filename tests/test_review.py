@@ -8,6 +8,7 @@ workbook saved by openpyxl (no rebuild: the Python-computed verdicts must read S
 from __future__ import annotations
 
 import json
+import re
 import shutil
 from pathlib import Path
 
@@ -15,7 +16,7 @@ import pytest
 from click.testing import CliRunner
 
 from evbook.cli import main
-from evbook.verify.review import (DEFAULT_MAX_BYTES, SCHEMA_VERSION, Tolerances, exit_code, headline_group,
+from evbook.verify.review import (DEFAULT_MAX_BYTES, HEADLINE, SCHEMA_VERSION, Tolerances, exit_code, headline_group,
                                   render_json, render_markdown, review)
 from evbook.verify.values import values_of
 
@@ -52,6 +53,22 @@ def heavier(tmp_path_factory):
 @pytest.fixture(scope="module")
 def faster(tmp_path_factory):
     return values_of(variant(tmp_path_factory, "speed", "cruise_speed: 80 mph", "cruise_speed: 110 mph"))
+
+
+def test_every_headline_name_exists_in_the_templates(base):
+    """The headline set names what the workbooks define: each exact name in the F-150, each pattern matched by
+    the F-150 (drive cycles) or the Ioniq 5 (acceleration targets); and its groups follow the README's order."""
+    ioniq = values_of(ROOT / "templates" / "ioniq5_awd.yaml")
+    for group, names in HEADLINE:
+        for name in names:
+            if re.fullmatch(r"[a-z0-9_]+", name):
+                assert name in base.names, (group, name)
+            else:
+                assert any(re.fullmatch(name, n) for n in (*base.names, *ioniq.names)), (group, name)
+    assert [g for g, _ in HEADLINE][0].startswith("steady state")
+    assert headline_group("acceleration_0kmh_100kmh_time") == "acceleration targets"
+    assert headline_group("req_status_acceleration_0kmh_100kmh_time") is None
+    assert headline_group("cycle_range_margin") is None and headline_group("cycle_udds_range") == "drive cycles"
 
 
 def test_battery_mass_change_reads_inputs_then_headline(base, heavier):

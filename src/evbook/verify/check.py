@@ -46,12 +46,9 @@ from ..workbook.layout import CHECKS, SHEET_CHECKS, letter
 from ..workbook.readback import name_area, name_ref, open_workbook, read_raw
 from ..workbook.writer import render
 from . import engines, xleval
+from .headline import headline_rank
 
 ENGINES = ("auto", "xleval", "libreoffice", "gnumeric", "formulas")
-
-#: Python-computed results named first among the examples of stale cells.
-_HEADLINE = ("zero_to_sixty_time", "peak_battery_power", "peak_motor_power", "traction_limited_share",
-             "zero_to_sixty_required_battery_power", "peak_battery_current", "peak_motor_torque")
 
 
 @dataclass
@@ -493,7 +490,7 @@ def check_workbook(path, engine: str = "auto", rtol: float = 1e-9) -> CheckRepor
                 differing.append((cell, old, new))
     if differing and report.typed:
         named = [(c, o, n) for c, o, n in differing if c in names_of]
-        named.sort(key=lambda x: (_HEADLINE.index(names_of[x[0]]) if names_of[x[0]] in _HEADLINE else len(_HEADLINE)))
+        named.sort(key=lambda x: headline_rank(names_of[x[0]]))       # the headline outputs first
         examples = [(names_of[c], *_fmt_pair(o, n)) for c, o, n in named][:3]
         out = path.with_name(f"{path.stem}-rebuilt{path.suffix}")
         report.stale = Stale(len(differing), len(python_cells), examples,

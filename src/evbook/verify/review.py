@@ -28,7 +28,7 @@ from pathlib import Path
 
 from ..errors import EvbookError
 from ..io.typed_inputs import TypedChange, differences, show
-from ..model.equations import OUTPUTS
+from .headline import GOOD, HEADLINE, VERDICT_UNITS, headline_group, headline_rank
 from .values import NamedValue, Values
 
 __all__ = ["HEADLINE", "VERDICT_UNITS", "FAIL_ON", "DEFAULT_FAIL_ON", "DEFAULT_MAX_BYTES", "SCHEMA_VERSION",
@@ -36,26 +36,6 @@ __all__ = ["HEADLINE", "VERDICT_UNITS", "FAIL_ON", "DEFAULT_FAIL_ON", "DEFAULT_M
 
 #: Version of the JSON report's layout; raised when a key changes meaning or goes away.
 SCHEMA_VERSION = 1
-
-#: Units of the names that hold a verdict.
-VERDICT_UNITS = ("PASS/FAIL", "PASS/FAIL/STALE", "MET/MISSED/STALE")
-#: Verdicts that mean the requirement is met.
-GOOD = ("PASS", "MET")
-
-#: The headline outputs, by group, in the order of the report: the README's output-name contract. Exact
-#: names, or patterns (``re.fullmatch``) for the names of acceleration targets and drive cycles.
-HEADLINE = (
-    ("steady state (eqs. 1-16)", tuple(o.name for o in OUTPUTS)),
-    ("0-60 mph (eqs. 17-23)", ("zero_to_sixty_time", "peak_motor_power", "peak_motor_torque", "peak_battery_power",
-                               "peak_battery_current", "traction_limited_share")),
-    ("derived component requirements", ("zero_to_sixty_required_battery_power", "zero_to_sixty_required_torque_scale",
-                                        "gear_ratio_min", "gear_ratio_max", "top_speed", "max_grade_at_speed",
-                                        "max_start_grade", "rated_motor_torque")),
-    ("acceleration targets", (r"acceleration_.+_(time|required_battery_power|required_torque_scale)",)),
-    ("drive cycles", (r"cycle_(?!range_)[a-z0-9_]+_(distance|wheel_energy_positive|wheel_energy_negative|"
-                      r"battery_energy|consumption|range|peak_power|rms_torque|trace_met)",
-                      "cycle_combined_consumption", "cycle_combined_range")),
-)
 
 #: What ``--fail-on`` can choose; exit code 1 when one of the chosen parts is not empty.
 FAIL_ON = {
@@ -83,26 +63,6 @@ class ReviewError(EvbookError):
     """A bad option or tolerance file (exit code 2)."""
 
     exit_code = 2
-
-
-# --------------------------------------------------------------------------- groups
-_COMPILED = [(group, [re.compile(p) for p in names]) for group, names in HEADLINE]
-
-
-def headline_group(name: str) -> str | None:
-    """The :data:`HEADLINE` group of `name`, or None if it is not a headline output."""
-    for group, patterns in _COMPILED:
-        if any(p.fullmatch(name) for p in patterns):
-            return group
-    return None
-
-
-def _headline_rank(name: str) -> tuple:
-    for i, (group, patterns) in enumerate(_COMPILED):
-        for j, p in enumerate(patterns):
-            if p.fullmatch(name):
-                return (i, j, name)
-    return (len(_COMPILED), 0, name)
 
 
 def is_verdict(v: NamedValue | None) -> bool:
@@ -408,7 +368,7 @@ def review(old: Values, new: Values, tolerances: Tolerances | None = None) -> Re
             continue
         group = headline_group(name)
         (out.headline if group else out.other).append(Changed(name, x, y, group))
-    out.headline.sort(key=lambda c: _headline_rank(c.name))
+    out.headline.sort(key=lambda c: headline_rank(c.name))
     out.other.sort(key=lambda c: (c.relative() is None, -abs(c.relative() or 0.0), c.name))
     return out
 

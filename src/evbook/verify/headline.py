@@ -1,0 +1,55 @@
+"""The names a reviewer reads first: the headline outputs and the verdicts, defined once.
+
+:data:`HEADLINE` is the README's output-name contract, by group, in the order of ``evbook review``'s report
+(and of ``evbook check``'s examples of stale results): the steady-state outputs of the equation table
+(:data:`evbook.model.equations.OUTPUTS`), the 0-60 run, the derived component requirements, the acceleration
+targets and the drive-cycle results. A verdict is a name whose unit is one of :data:`VERDICT_UNITS`.
+"""
+
+from __future__ import annotations
+
+import re
+
+from ..model.equations import OUTPUTS
+
+__all__ = ["GOOD", "HEADLINE", "VERDICT_UNITS", "headline_group", "headline_rank"]
+
+#: Units of the names that hold a verdict.
+VERDICT_UNITS = ("PASS/FAIL", "PASS/FAIL/STALE", "MET/MISSED/STALE")
+#: Verdicts that mean the requirement is met.
+GOOD = ("PASS", "MET")
+
+#: The headline outputs, by group, in the order of the report: the README's output-name contract. Exact
+#: names, or patterns (``re.fullmatch``) for the names of acceleration targets and drive cycles.
+HEADLINE = (
+    ("steady state (eqs. 1-16)", tuple(o.name for o in OUTPUTS)),
+    ("0-60 mph (eqs. 17-23)", ("zero_to_sixty_time", "peak_motor_power", "peak_motor_torque", "peak_battery_power",
+                               "peak_battery_current", "traction_limited_share")),
+    ("derived component requirements", ("zero_to_sixty_required_battery_power", "zero_to_sixty_required_torque_scale",
+                                        "gear_ratio_min", "gear_ratio_max", "top_speed", "max_grade_at_speed",
+                                        "max_start_grade", "rated_motor_torque")),
+    ("acceleration targets", (r"acceleration_.+_(time|required_battery_power|required_torque_scale)",)),
+    ("drive cycles", (r"cycle_(?!range_)[a-z0-9_]+_(distance|wheel_energy_positive|wheel_energy_negative|"
+                      r"battery_energy|consumption|range|peak_power|rms_torque|trace_met)",
+                      "cycle_combined_consumption", "cycle_combined_range")),
+)
+
+_COMPILED = [(group, [re.compile(p) for p in names]) for group, names in HEADLINE]
+
+
+def headline_group(name: str) -> str | None:
+    """The :data:`HEADLINE` group of `name`, or None if it is not a headline output."""
+    for group, patterns in _COMPILED:
+        if any(p.fullmatch(name) for p in patterns):
+            return group
+    return None
+
+
+def headline_rank(name: str) -> tuple:
+    """A sort key: the headline outputs in :data:`HEADLINE` order (by name within a pattern), every other
+    name after them, all equal (a stable sort keeps their order)."""
+    for i, (group, patterns) in enumerate(_COMPILED):
+        for j, p in enumerate(patterns):
+            if p.fullmatch(name):
+                return (i, j, name)
+    return (len(_COMPILED), 0, "")
