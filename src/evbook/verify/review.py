@@ -188,7 +188,7 @@ class Verdict:
     name: str
     old: object
     new: object
-    margin: str = ""                 # the margin's name, if there is one
+    margin: str = ""                 # the margin's name, or the requirement's own value where it has no margin
     margin_old: object = None
     margin_new: object = None
     unit: str = ""
@@ -342,6 +342,8 @@ def review(old: Values, new: Values, tolerances: Tolerances | None = None) -> Re
         if ov == nv:
             continue
         m = margin_name(name)
+        if m not in a and m not in b and name.startswith("req_status_"):
+            m = name[len("req_status_"):]          # no margin cell: the requirement's value itself (top_speed)
         mx, my = a.get(m), b.get(m)
         out.verdicts.append(Verdict(name, ov, nv, m if (mx or my) else "", mx.value if mx else None,
                                     my.value if my else None, (my or mx).unit if (mx or my) else ""))
@@ -408,6 +410,8 @@ def _verdict_cells(v: Verdict) -> tuple:
     margin = ""
     if v.margin:
         margin = f"{_show(v.margin_old, v.unit)} → {_show(v.margin_new, v.unit)}"
+        if "margin" not in v.margin:               # the value, where the sheet has no margin cell
+            margin = f"{v.margin}: {margin}"
     return (v.name, _show(v.old), _show(v.new), margin)
 
 
@@ -458,7 +462,7 @@ def _sections(r: Review, tier0: int = 0) -> list:
     if r.verdicts:
         out.append(_Section(tier0 + 1, f"**Verdicts changed** ({len(r.verdicts)}; "
                                        f"{sum(v.regression for v in r.verdicts)} worse)",
-                            ["| verdict | old | new | margin old → new |", "|---|---|---|---|"],
+                            ["| verdict | old | new | margin (or value) old → new |", "|---|---|---|---|"],
                             [f"| {_code(n)} | {_cell(o)} | **{_cell(w)}** | {_cell(m)} |"
                              for n, o, w, m in map(_verdict_cells, r.verdicts)], what="verdicts"))
     else:
