@@ -259,3 +259,31 @@ def test_workflow_review_step_on_a_workbook_edited_in_libreoffice(origin, tmp_pa
     assert rows[first_input].startswith("| `battery.mass` | `1000 lb` | `1500 lb` |")
     doc = json.loads((repo / "evbook-report.json").read_text())
     assert doc["failed_on"] == ["regressions"]
+
+
+def test_git_diff_of_a_workbook_shows_results_with_the_documented_textconv(origin, tmp_path, evbook_env):
+    """The .gitattributes and git config lines of docs/ci.md: git diff prints the results by name, also for a
+    workbook saved by openpyxl (no cached values), and goes on past a file that is no workbook."""
+    import openpyxl
+
+    docs = (ROOT / "docs" / "ci.md").read_text()
+    assert "*.xlsx diff=evbook" in docs and 'git config diff.evbook.textconv "evbook textconv"' in docs
+    repo = branch(origin, tmp_path, None, refresh=False)
+    (repo / ".gitattributes").write_text("*.xlsx diff=evbook\n")
+    git(repo, "config", "diff.evbook.textconv", "evbook textconv")
+    book = repo / "vehicles" / "f150.xlsx"
+    wb = openpyxl.load_workbook(book)
+    wb["Inputs"]["C25"].value = 1500
+    wb.save(book)
+    (repo / "broken.xlsx").write_bytes(b"not a workbook")
+    git(repo, "add", "broken.xlsx")
+    done = subprocess.run(["git", "diff", "HEAD", "--", "vehicles/f150.xlsx", "broken.xlsx"], cwd=repo,
+                          env=evbook_env, capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    lines = done.stdout.splitlines()
+    assert "-battery_mass\tinput\t453.59237\tkg\tInputs!E25\t1000 lb" in lines
+    assert f"+battery_mass\tinput\t{1500 * LB:.12g}\tkg\tInputs!E25\t1500 lb" in lines
+    assert any(line.startswith("-total_mass\tformula\t") for line in lines)      # a live formula, recomputed
+    assert [line for line in lines if line.startswith("+# evbook textconv: ")
+            and "not an xlsx workbook" in line] != []            # the broken file: one line, and the diff goes on
+    assert "Binary files" not in done.stdout

@@ -179,3 +179,14 @@ def test_review_command_exit_codes_and_bad_options(tmp_path):
                        (["--tolerances", str(tmp_path / "none.yaml")], "none.yaml")):
         r = run(main, ["review", str(old), str(old), *args])
         assert r.exit_code == 2 and word in r.output and r.output.strip().count("\n") == 0, r.output
+
+
+def test_a_committed_snapshot_reviews_like_the_vehicle(base, heavier):
+    """Old side read from its snapshot text (12 digits) or computed: the same verdicts, inputs and headline."""
+    from evbook.verify.values import parse_snapshot, snapshot_text
+
+    from_text = review(parse_snapshot(snapshot_text(base)), heavier)
+    computed = review(base, heavier)
+    assert [c.name for c in from_text.headline] == [c.name for c in computed.headline]
+    assert [(t.key, t.old, t.new) for t in from_text.inputs] == [("battery_mass", "1000 lb", "1500 lb")]
+    assert from_text.verdicts == computed.verdicts == []

@@ -349,7 +349,9 @@ def review(old: Values, new: Values, tolerances: Tolerances | None = None) -> Re
                                     my.value if my else None, (my or mx).unit if (mx or my) else ""))
     out.verdicts.sort(key=lambda v: (v.rank(), v.name))
     # (b) inputs as typed
-    out.inputs = differences(old.typed_inputs(), new.typed_inputs(), {**old.cells_of_typed(), **new.cells_of_typed()})
+    by_name = old.typed is None or new.typed is None       # a snapshot keeps the typed values by name only
+    out.inputs = differences(old.typed_inputs(by_name), new.typed_inputs(by_name),
+                             {**old.cells_of_typed(by_name), **new.cells_of_typed(by_name)})
     typed_names = {v.name for v in (*a.values(), *b.values()) if v.typed}
     # (c), (d), (e)
     for name in names:

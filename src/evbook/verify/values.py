@@ -138,14 +138,15 @@ class Values:
     typed: dict | None = None
     typed_cells: dict = field(default_factory=dict)
 
-    def typed_inputs(self) -> dict:
-        """``{key: value as typed}``: the dotted keys of a workbook, or the names of a snapshot's typed column."""
-        if self.typed is not None:
+    def typed_inputs(self, by_name: bool = False) -> dict:
+        """``{key: value as typed}``: the dotted keys of a workbook (every input, table rows too), or with
+        `by_name` (always for a snapshot) the defined names of the typed column."""
+        if self.typed is not None and not by_name:
             return self.typed
         return {v.name: v.typed for v in self.names.values() if v.typed}
 
-    def cells_of_typed(self) -> dict:
-        if self.typed is not None:
+    def cells_of_typed(self, by_name: bool = False) -> dict:
+        if self.typed is not None and not by_name:
             return self.typed_cells
         return {v.name: v.cell for v in self.names.values() if v.typed}
 
