@@ -144,6 +144,13 @@ def test_workflow_review_step_reports_a_flipped_verdict_first(origin, tmp_path, 
     assert by_path["vehicles/f150.yaml"]["snapshot"]["stale"] is False
     review = by_path["vehicles/f150.yaml"]["review"]
     assert {"verdicts", "inputs", "headline", "other", "structure", "counts"} <= set(review)
+    # a tight bound keeps the vehicle table and the verdicts, whole rows only, and says what it left out
+    done = run(["evbook", "review-repo", "--base", "origin/main", "--format", "markdown", "--max-bytes", "3000"],
+               repo, evbook_env)
+    small = done.stdout
+    assert done.returncode == 1 and len(small.encode("utf-8")) <= 3000
+    assert "| `vehicles/f150.yaml` | changed |" in small and "| `req_status_battery_power` | PASS | **FAIL** |" in small
+    assert "left out" in small and all(line.endswith("|") for line in small.splitlines() if line.startswith("|"))
 
 
 def test_workflow_review_step_passes_a_typed_edit_unless_told(origin, tmp_path, evbook_env):
@@ -223,6 +230,9 @@ def test_review_repo_added_and_removed_vehicles_and_a_bad_base(origin, tmp_path,
     assert done.returncode == 0                           # nothing of the default --fail-on
     done = run(["evbook", "review-repo", "--base", "origin/main", "--fail-on", "any"], repo, evbook_env)
     assert done.returncode == 1
+    done = run(["evbook", "review-repo", "vehicles/van.yaml", "--base", "origin/main", "--format", "json"], repo,
+               evbook_env)
+    assert [v["path"] for v in json.loads(done.stdout)["vehicles"]] == ["vehicles/van.yaml"]
     done = run(["evbook", "review-repo", "--base", "no-such-branch"], repo, evbook_env, check=False)
     assert done.returncode == 2 and done.stdout == ""
     assert done.stderr.startswith("evbook: error: --base no-such-branch: not a commit") and done.stderr.count("\n") == 1

@@ -357,13 +357,17 @@ def review(old: Path, new: Path, fmt, markdown_out, json_out, max_bytes, fail_on
 
 
 @main.command("review-repo")
+@click.argument("paths", nargs=-1)
 @click.option("--base", default="origin/main", show_default=True,
               help="The git ref to compare with (a branch, tag or commit).")
 @click.option("--repo", "repo", type=click.Path(file_okay=False, path_type=Path), default=Path("."),
               show_default=True, help="A folder of the git working tree.")
 @_review_options
-def review_repo(base: str, repo: Path, fmt, markdown_out, json_out, max_bytes, fail_on, tol_file, tol_specs):
+def review_repo(paths: tuple, base: str, repo: Path, fmt, markdown_out, json_out, max_bytes, fail_on, tol_file,
+                tol_specs):
     """Compare every vehicle file (YAML) and evbook workbook of a git working tree with the same file at --base.
+
+    PATHS: only the vehicles at or under these paths, relative to the working tree's top (all by default).
 
     Both sides are computed in a temporary folder (the base tree from git archive); one report for all:
     vehicles added, removed, changed (each with the evbook review report) and unchanged, and committed
@@ -375,7 +379,7 @@ def review_repo(base: str, repo: Path, fmt, markdown_out, json_out, max_bytes, f
 
     try:
         chosen, tolerances = _review_setup(fail_on, tol_file, tol_specs, root=repo)
-        r = run(repo, base, tolerances)
+        r = run(repo, base, tolerances, paths=paths)
         bound = max_bytes or DEFAULT_MAX_BYTES
 
         def text_of(kind):

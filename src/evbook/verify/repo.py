@@ -183,8 +183,12 @@ def _values(path: str):
         return None, " ".join(str(exc).split())
 
 
+def _under(path: str, prefixes) -> bool:
+    return not prefixes or any(path == p or path.startswith(p.rstrip("/") + "/") for p in prefixes)
+
+
 def review_repo(root, base: str = "origin/main", tolerances: Tolerances | None = None,
-                workers: int | None = None) -> RepoReview:
+                workers: int | None = None, paths=()) -> RepoReview:
     """Compare every vehicle of the working tree at `root` with the same file at `base`.
 
     Parameters
@@ -195,15 +199,19 @@ def review_repo(root, base: str = "origin/main", tolerances: Tolerances | None =
         A commit, branch or tag git knows (``origin/main``).
     workers : int, optional
         Processes computing the vehicles (default: the CPUs, at most 4).
+    paths : sequence of str, optional
+        Only the vehicles at or under these paths (relative to the working tree's top); all by default.
     """
     root = Path(_git(Path(root), "rev-parse", "--show-toplevel").strip())
+    prefixes = [Path(os.path.normpath(p)).as_posix() for p in paths]
+    prefixes = [] if "." in prefixes else prefixes          # "." is the whole tree
     tolerances = tolerances or Tolerances()
     out = RepoReview(base, str(root), tolerances)
     with tempfile.TemporaryDirectory(prefix="evbook-base-") as tmp:
         base_tree = Path(tmp)
         base_listed = _extract(root, base, base_tree)
-        old_paths = vehicle_paths(base_tree, base_listed)
-        new_paths = vehicle_paths(root, _working_tree_files(root))
+        old_paths = vehicle_paths(base_tree, [p for p in base_listed if _under(p, prefixes)])
+        new_paths = vehicle_paths(root, [p for p in _working_tree_files(root) if _under(p, prefixes)])
         paths = sorted(set(old_paths) | set(new_paths))
         same = {p for p in set(old_paths) & set(new_paths) if _self_contained_and_same(base_tree / p, root / p)}
         # a file identical on both sides gives identical results (the same evbook computes both): only the
