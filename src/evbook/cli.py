@@ -92,7 +92,7 @@ def build(input_file: Path | None, from_book: Path | None, output: Path | None, 
 
 
 @main.command()
-@click.argument("book", type=click.Path(dir_okay=False, path_type=Path))
+@click.argument("books", nargs=-1, required=True, type=click.Path(dir_okay=False, path_type=Path))
 @click.option("--engine", type=click.Choice(["auto", "xleval", "libreoffice", "gnumeric", "formulas"]),
               default="auto", show_default=True,
               help="Engine that recalculates every formula from the file's constants: xleval (auto; evbook's fast "
@@ -101,21 +101,34 @@ def build(input_file: Path | None, from_book: Path | None, output: Path | None, 
                    "pure-Python formulas package.")
 @click.option("--rtol", type=click.FloatRange(min=0), default=1e-9, show_default=True,
               help="Relative tolerance of the comparisons.")
-def check(book: Path, engine: str, rtol: float):
+def check(books: tuple, engine: str, rtol: float):
     """What changed in a workbook since its build: inputs typed differently, stale results, problems.
 
     Formulas are compared by meaning with those this workbook's build wrote, recalculated with an
     independent engine and compared with the cached values and the Python model.
-    Exit 0 when all agree, 1 when results are stale or something disagrees, 2 when the file cannot be read.
+    Exit 0 when all agree, 1 when results are stale or something disagrees, 2 when the file cannot be read
+    (with several workbooks: the highest of their codes, each reported).
     """
     from .verify.check import check_workbook
 
-    try:
-        report = check_workbook(book, engine=engine, rtol=rtol)
-    except EvbookError as exc:
-        _fail(exc)
-    click.echo(report.text())
-    sys.exit(0 if report.ok else 1)
+    if len(books) == 1:
+        try:
+            report = check_workbook(books[0], engine=engine, rtol=rtol)
+        except EvbookError as exc:
+            _fail(exc)
+        click.echo(report.text())
+        sys.exit(0 if report.ok else 1)
+    code = 0
+    for book in books:
+        try:
+            report = check_workbook(book, engine=engine, rtol=rtol)
+        except EvbookError as exc:
+            click.echo(f"evbook: error: {_one_line(exc)}", err=True)
+            code = max(code, exc.exit_code)
+            continue
+        click.echo(report.text())
+        code = max(code, 0 if report.ok else 1)
+    sys.exit(code)
 
 
 @main.command()
@@ -184,6 +197,201 @@ def diff(old: Path, new: Path, rtol: float, fmt: str, max_rows: int | None, writ
                        "recalculation): they show as empty; recalculate it (open and save in Excel or LibreOffice) "
                        "or compare evbook build --from copies", err=True)
     sys.exit(code)
+
+
+@main.command()
+@click.argument("sources", nargs=-1, required=True, type=click.Path(dir_okay=False, path_type=Path))
+@click.option("-o", "--output", type=click.Path(dir_okay=False, path_type=Path), default=None,
+              help="Snapshot file to write or check, '-' for standard output (default: <name>.values.tsv beside "
+                   "each source; only with one source).")
+@click.option("--check", "check_only", is_flag=True,
+              help="Write nothing: exit 1 when a snapshot no longer matches its source, one line per difference.")
+@click.option("--rtol", type=click.FloatRange(min=0), default=1e-9, show_default=True,
+              help="With --check: relative tolerance of numbers (the file keeps 12 significant digits).")
+@click.option("--hook", is_flag=True,
+              help="As a pre-commit hook: skip files that are not vehicle files (no vehicle: block), exit 1 when a "
+                   "snapshot was written (a hook that changes a file fails, so that the change is reviewed).")
+def snapshot(sources: tuple, output: Path | None, check_only: bool, rtol: float, hook: bool):
+    """Write the results of vehicles (YAML, or workbooks) by defined name as a text file to commit beside them.
+
+    One tab-separated line per defined name, sorted: kind (input, formula, python), value recomputed (never a
+    cached value), unit, cell, value as typed; a range on one line (n, first, last, min, max, mean). No date,
+    no path: the same vehicle gives the same file. Exit 0 written or up to date, 1 stale (--check), 2 bad input.
+    """
+    from .io.safefile import write_text_file
+    from .verify.values import check_snapshot, default_snapshot_path, snapshot_text, values_of
+
+    if output is not None and len(sources) > 1:
+        _fail(EvbookError("-o names one snapshot file: give one source, or none of -o for <name>.values.tsv "
+                          "beside each"))
+    stale = written = 0
+    if hook:
+        from .verify.repo import vehicle_paths
+
+        sources = tuple(Path(p) for p in vehicle_paths(Path("."), [str(p) for p in sources]))
+    try:
+        for source in sources:
+            target = output or default_snapshot_path(source)
+            if check_only:
+                if str(target) == "-":
+                    raise EvbookError("--check compares with a snapshot file: -o - has none")
+                diffs = check_snapshot(target, source, rtol=rtol)
+                if diffs:
+                    stale += 1
+                    click.echo(f"{target}: STALE: {len(diffs)} line{'s differ' if len(diffs) != 1 else ' differs'} from "
+                               f"{source} (refresh: evbook snapshot {source} -o {target})")
+                    for line in diffs:
+                        click.echo(f"  {line}")
+                else:
+                    click.echo(f"{target}: up to date with {source}")
+                continue
+            text = snapshot_text(values_of(source))
+            if str(target) == "-":
+                click.echo(text, nl=False)
+                continue
+            old = target.read_text(encoding="utf-8") if target.is_file() else None
+            if old == text:
+                click.echo(f"{target}: up to date")
+                continue
+            write_text_file(text, target, force=True, inputs=[("source", Path(source))])
+            written += 1
+            click.echo(f"wrote {target} ({text.count(chr(10)) - 5} names)")
+    except EvbookError as exc:
+        _fail(exc)
+    sys.exit(1 if stale or (hook and written) else 0)
+
+
+@main.command()
+@click.argument("book", type=click.Path(path_type=Path))
+def textconv(book: Path):
+    """Print a workbook's results by defined name for git diff (a textconv driver); always exit 0.
+
+    The same text as evbook snapshot, values recomputed (also for a file saved without cached values). A file
+    that cannot be read gives one line saying so, and exit 0, so that git diff goes on. Set up with
+    '*.xlsx diff=evbook' in .gitattributes and git config diff.evbook.textconv 'evbook textconv'.
+    """
+    from .verify.values import textconv as convert
+
+    click.echo(convert(book), nl=False)
+    sys.exit(0)
+
+
+def _review_options(f):
+    """The options evbook review and evbook review-repo share."""
+    for opt in reversed([
+        click.option("--format", "fmt", type=click.Choice(["text", "markdown", "json"]), default="text",
+                     show_default=True, help="What to print on standard output."),
+        click.option("--markdown", "markdown_out", type=click.Path(dir_okay=False, path_type=Path), default=None,
+                     help="Also write the markdown report to this file (e.g. for a pull-request comment)."),
+        click.option("--json", "json_out", type=click.Path(dir_okay=False, path_type=Path), default=None,
+                     help="Also write the JSON report (with its schema_version) to this file."),
+        click.option("--max-bytes", type=click.IntRange(min=1000), default=None,
+                     help="Bound of the markdown report in UTF-8 bytes, whole table rows only, the least important "
+                          "parts cut first (default 60000: a pull-request comment holds 65,536 characters)."),
+        click.option("--fail-on", "fail_on", multiple=True,
+                     help="What makes the exit code 1, comma-separated or repeated: regressions (default: a verdict "
+                          "turned FAIL, MISSED or STALE, or went away), verdicts (any verdict changed), inputs, "
+                          "outputs (a headline output beyond its tolerance), any, never."),
+        click.option("--tolerances", "tol_file", type=click.Path(dir_okay=False, path_type=Path), default=None,
+                     help="Tolerance file (YAML: default, units, names, each {abs: X, rel: Y}); review-repo reads "
+                          "evbook-tolerances.yaml at the repository root when there is one."),
+        click.option("--tol", "tol_specs", multiple=True,
+                     help="A tolerance: NAME=abs:X,rel:Y, unit:UNIT=abs:X or default=rel:Y (repeatable; after "
+                          "the file). Default rel 1e-6, abs 0: changed when |new - old| > abs + rel*|old|."),
+    ]):
+        f = opt(f)
+    return f
+
+
+def _review_setup(fail_on, tol_file, tol_specs, root=None):
+    from .verify.review import DEFAULT_FAIL_ON, REPO_FAIL_ON, Tolerances, parse_fail_on
+
+    chosen = parse_fail_on(fail_on, REPO_FAIL_ON if root is not None else DEFAULT_FAIL_ON)
+    if tol_file is None and root is not None and (root / "evbook-tolerances.yaml").is_file():
+        tol_file = root / "evbook-tolerances.yaml"
+    tolerances = Tolerances.from_file(tol_file) if tol_file is not None else Tolerances()
+    for spec in tol_specs:
+        tolerances.add_option(spec)
+    return chosen, tolerances
+
+
+def _emit(fmt, text_of, markdown_out, json_out):
+    from .io.safefile import write_text_file
+
+    for path, kind in ((markdown_out, "markdown"), (json_out, "json")):
+        if path is not None:
+            write_text_file(text_of(kind), path, force=True)
+    click.echo(text_of(fmt), nl=False)
+
+
+@main.command()
+@click.argument("old", type=click.Path(dir_okay=False, path_type=Path))
+@click.argument("new", type=click.Path(dir_okay=False, path_type=Path))
+@_review_options
+def review(old: Path, new: Path, fmt, markdown_out, json_out, max_bytes, fail_on, tol_file, tol_specs):
+    """What changed between two versions of a vehicle, in the order a reviewer reads it.
+
+    OLD and NEW: vehicle files (YAML, built in memory), workbooks (every formula recomputed) or snapshots
+    (.values.tsv). The report: (a) verdicts that changed, with their margins, (b) inputs typed differently,
+    (c) headline outputs old → new, Δ, Δ %, (d) every other named result that changed, (e) names added,
+    removed or moved. Exit 0, or 1 per --fail-on, 2 on bad input.
+    """
+    from .verify.review import DEFAULT_MAX_BYTES, exit_code, render_json, render_markdown, render_text, review as rv
+    from .verify.values import values_of
+
+    try:
+        chosen, tolerances = _review_setup(fail_on, tol_file, tol_specs)
+        r = rv(values_of(old), values_of(new), tolerances)
+        bound = max_bytes or DEFAULT_MAX_BYTES
+
+        def text_of(kind):
+            if kind == "markdown":
+                return render_markdown(r, chosen, bound)
+            if kind == "json":
+                return render_json(r, chosen)
+            return render_text(r, chosen)
+        _emit(fmt, text_of, markdown_out, json_out)
+    except EvbookError as exc:
+        _fail(exc)
+    sys.exit(exit_code(r, chosen))
+
+
+@main.command("review-repo")
+@click.argument("paths", nargs=-1)
+@click.option("--base", default="origin/main", show_default=True,
+              help="The git ref to compare with (a branch, tag or commit).")
+@click.option("--repo", "repo", type=click.Path(file_okay=False, path_type=Path), default=Path("."),
+              show_default=True, help="A folder of the git working tree.")
+@_review_options
+def review_repo(paths: tuple, base: str, repo: Path, fmt, markdown_out, json_out, max_bytes, fail_on, tol_file,
+                tol_specs):
+    """Compare every vehicle file (YAML) and evbook workbook of a git working tree with the same file at --base.
+
+    PATHS: only the vehicles at or under these paths, relative to the working tree's top (all by default).
+
+    Both sides are computed in a temporary folder (the base tree from git archive); one report for all:
+    vehicles added, removed, changed (each with the evbook review report) and unchanged, and committed
+    snapshots (<name>.values.tsv) that are stale. This is what a CI job runs. Exit 0, 1 per --fail-on
+    (default regressions,snapshots), 2 when a vehicle cannot be computed or git fails.
+    """
+    from .verify.repo import render_repo_json, render_repo_markdown, render_repo_text, review_repo as run
+    from .verify.review import DEFAULT_MAX_BYTES
+
+    try:
+        chosen, tolerances = _review_setup(fail_on, tol_file, tol_specs, root=repo)
+        r = run(repo, base, tolerances, paths=paths)
+        bound = max_bytes or DEFAULT_MAX_BYTES
+
+        def text_of(kind):
+            if kind == "markdown":
+                return render_repo_markdown(r, chosen, bound)
+            if kind == "json":
+                return render_repo_json(r, chosen)
+            return render_repo_text(r, chosen)
+        _emit(fmt, text_of, markdown_out, json_out)
+    except EvbookError as exc:
+        _fail(exc)
+    sys.exit(r.exit_code(chosen))
 
 
 @main.command()
