@@ -239,7 +239,7 @@ def _continuous_block(w, row):
         if define:
             b.define(define, SHEET_REQ, row, c.required, unit=unit)
         ws.write_string(row, c.unit, unit, b.f_text)
-        _verdict(w, row, f"continuous_{stem}", rating, rvalue, value, key.replace("_", " ") + " (datasheet)")
+        _verdict(w, row, f"continuous_{stem}", rating, rvalue, value, key.replace("_", " ") + " (datasheet)", unit)
         row += 1
     if "peak_duration" in ratings and "continuous_power" in ratings:
         t = duty.time_above_continuous_power
@@ -252,18 +252,20 @@ def _continuous_block(w, row):
         ws.write_string(row, c.unit, "s", b.f_text)
         _verdict(w, row, "continuous_zero_to_sixty_peak_time",
                  rating_sum(si, "peak_duration").replace("+", ",").replace("=(", "=MIN("), ratings["peak_duration"],
-                 t, "peak duration (datasheet; the shortest of the motors')", stale=True)
+                 t, "peak duration (datasheet; the shortest of the motors')", "s", stale=True)
         row += 1
     return row
 
 
-def _verdict(w, row, name, cand_formula, cand_value, value, how, stale=False):
+def _verdict(w, row, name, cand_formula, cand_value, value, how, unit, stale=False):
     """Candidate (the rating), margin = rating - demand and PASS/FAIL ``req_status_<name>`` of one
-    continuous-duty row (``stale``: the demand is Python-computed)."""
+    continuous-duty row, the margin named ``req_margin_<name>`` in ``unit`` (``stale``: the demand is
+    Python-computed)."""
     b, ws, c = w.b, w.ws_req, REQUIREMENTS
     b.formula(ws, row, c.candidate, cand_formula, cand_value, b.f_formula)
     n, c_ref, m_ref = cell(row, c.required), cell(row, c.candidate), cell(row, c.margin)
     b.formula(ws, row, c.margin, f"={c_ref}-{n}", cand_value - value, b.f_formula)
+    b.define(f"req_margin_{name}", SHEET_REQ, row, c.margin, unit=unit)
     verdict = f'IF({m_ref}>=0,"PASS","FAIL")'
     status = f'=IF(dynamic_results_stale,"STALE",{verdict})' if stale else "=" + verdict
     svalue = "PASS" if cand_value - value >= 0 else "FAIL"

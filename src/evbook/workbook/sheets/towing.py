@@ -82,6 +82,7 @@ def write_towing(w, row: int) -> int:
             mvalue = ((value - cvalue) if sign > 0 else (cvalue - value)) if numeric else "n/a"
             b.formula(ws, row, c.margin, f'=IF(ISNUMBER({n}),{margin_f[1:]},"n/a")', mvalue,
                       b.f_formula if numeric else b.f_formula_gen)
+            b.define(f"req_margin_{name}", SHEET_REQ, row, c.margin, unit=unit)
             # a trip that descends needs no energy: any range is met
             b.formula(ws, row, c.status, f'=IF(ISNUMBER({m_ref}),IF({m_ref}>=0,"PASS","FAIL"),"PASS")',
                       "PASS" if not numeric or mvalue >= 0 else "FAIL", b.f_check)
