@@ -55,14 +55,22 @@ def faster(tmp_path_factory):
     return values_of(variant(tmp_path_factory, "speed", "cruise_speed: 80 mph", "cruise_speed: 110 mph"))
 
 
-def test_every_headline_name_exists_in_the_templates(base):
-    """The headline set names what the workbooks define: each exact name in the F-150, each pattern matched by
-    the F-150 (drive cycles) or the Ioniq 5 (acceleration targets); and its groups follow the README's order."""
+def test_every_headline_name_exists_in_the_templates(base, tmp_path_factory):
+    """The headline set names what the workbooks define: each exact name in the F-150 (the continuous-duty
+    and towing demands in the F-150 with its motor's ratings and a trailer), each pattern matched by the F-150
+    (drive cycles) or the Ioniq 5 (acceleration targets, each axle's gear window); and its groups follow the
+    README's order."""
     ioniq = values_of(ROOT / "templates" / "ioniq5_awd.yaml")
+    ratings = "  continuous_power: 41 kW\n  continuous_torque: 150 N*m\n  peak_duration: 60 s\n"
+    rated = variant(tmp_path_factory, "rated", "  torque_unit: N*m\n", "  torque_unit: N*m\n" + ratings)
+    towing = ("  towing: {trailer_mass: 3000 lb, frontal_area_increment: 1 m^2, speed: 55 mph, grade: 3 %, "
+              "range: 50 mi}\n")
+    rated.write_text(rated.read_text().replace("  zero_to_sixty: 10 s\n", "  zero_to_sixty: 10 s\n" + towing))
+    optional = values_of(rated)
     for group, names in HEADLINE:
         for name in names:
             if re.fullmatch(r"[a-z0-9_]+", name):
-                assert name in base.names, (group, name)
+                assert name in (optional.names if group.startswith("continuous") else base.names), (group, name)
             else:
                 assert any(re.fullmatch(name, n) for n in (*base.names, *ioniq.names)), (group, name)
     assert [g for g, _ in HEADLINE][0].startswith("steady state")

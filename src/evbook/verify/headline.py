@@ -2,8 +2,9 @@
 
 :data:`HEADLINE` is the README's output-name contract, by group, in the order of ``evbook review``'s report
 (and of ``evbook check``'s examples of stale results): the steady-state outputs of the equation table
-(:data:`evbook.model.equations.OUTPUTS`), the 0-60 run, the derived component requirements, the acceleration
-targets and the drive-cycle results. A verdict is a name whose unit is one of :data:`VERDICT_UNITS`.
+(:data:`evbook.model.equations.OUTPUTS`), the 0-60 run, the derived component requirements (with the window of
+each axle's own gear ratio), the continuous-duty and towing demands, the acceleration targets and the
+drive-cycle results. A verdict is a name whose unit is one of :data:`VERDICT_UNITS`.
 """
 
 from __future__ import annotations
@@ -27,7 +28,11 @@ HEADLINE = (
                                "peak_battery_current", "traction_limited_share")),
     ("derived component requirements", ("zero_to_sixty_required_battery_power", "zero_to_sixty_required_torque_scale",
                                         "gear_ratio_min", "gear_ratio_max", "top_speed", "max_grade_at_speed",
-                                        "max_start_grade", "rated_motor_torque")),
+                                        "max_start_grade", "rated_motor_torque",
+                                        r"(front|rear)_gear_ratio_(min|max)")),
+    ("continuous duty and towing", ("grade_motor_power", "grade_motor_torque",
+                                    "zero_to_sixty_time_above_continuous_power", "towing_road_load",
+                                    "towing_motor_power", "towing_battery_power", "towing_range")),
     ("acceleration targets", (r"acceleration_.+_(time|required_battery_power|required_torque_scale)",)),
     ("drive cycles", (r"cycle_(?!range_)[a-z0-9_]+_(distance|wheel_energy_positive|wheel_energy_negative|"
                       r"battery_energy|consumption|range|peak_power|rms_torque|trace_met)",
