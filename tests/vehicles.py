@@ -57,6 +57,11 @@ VEHICLES = {
                              requirements__range="3000 mi"),
     "downhill_trip": dict(name="Downhill trip", requirements__average_grade="-1 deg",
                           requirements__range="400 mi"),
+    # a conversion motor's continuous ratings and a trailer: the continuous-duty and towing blocks
+    "work_truck": dict(name="F-150 work truck: rated motor, towing", motor__continuous_power="41 kW",
+                       motor__continuous_torque="110 lbf*ft", motor__peak_duration="1 min",
+                       requirements__towing={"trailer_mass": "1500 kg", "frontal_area_increment": "10 ft^2",
+                                             "speed": "90 km/h", "grade": "2 deg", "range": "80 km"}),
 }
 
 
