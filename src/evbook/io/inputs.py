@@ -293,6 +293,12 @@ class Inputs:
     cycles: list = field(default_factory=list)        # io.cycle_data.Cycle, from the cycles: list
     cycle_specs: list = field(default_factory=list)   # the cycles: list as given (names, paths, inline traces)
     range_cycle: str | None = None                    # requirements.range_cycle
+    #: a pack from cells (io.pack_inputs): "cell" or "module", the key of the unit it is built from; None for
+    #: the paper's battery (battery.mass, specific_energy, max_power, voltage given)
+    pack_kind: str | None = None
+    #: the battery inputs a pack sets (battery_mass, ...): InputItems of their schema fields holding the SI
+    #: value (io.pack_inputs.model_inputs); in :attr:`si`, never input cells (the Pack sheet's formulas)
+    derived_items: dict = field(default_factory=dict)
 
     @property
     def uses_powertrain(self) -> bool:
@@ -327,7 +333,14 @@ class Inputs:
         """SI values of every scalar input, by name."""
         out = {n: it.si for n, it in self.items.items()}
         out.update({it.name: it.si for it in self.fig2_ranges})
+        out.update({n: it.si for n, it in self.derived_items.items()})
         return out
+
+    @property
+    def named_items(self) -> dict:
+        """:attr:`items` and the battery inputs a pack sets (:attr:`derived_items`), by name: every value a
+        Python-computed result depends on, as its defined name holds it."""
+        return {**self.items, **self.derived_items}
 
     def all_items(self):
         """Every scalar InputItem, in sheet order (the Fig. 2 ranges last)."""

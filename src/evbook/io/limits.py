@@ -93,6 +93,10 @@ PLAUSIBLE = {
     "voltage": (1e-3, 1e7, "V"),
     "time": (1e-3, 1e8, "s"),
     "number": (1e-9, 1e6, "-"),         # |x|, or exactly 0
+    "current": (1e-6, 1e6, "A"),
+    "charge": (1e-3, 1e9, "C"),         # 0.3 uAh to 280 kAh
+    "resistance": (1e-9, 1e3, "ohm"),
+    "volume": (1e-9, 1e3, "m^3"),
 }
 #: Motor table: top speed [rad/s] and torque [N*m] in SI.
 MOTOR_MAX_SPEED = 1e5                # ~955,000 rpm

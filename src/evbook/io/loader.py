@@ -14,7 +14,7 @@ import re
 from pathlib import Path
 
 from ..errors import InputError
-from . import powertrain_inputs, studies
+from . import pack_inputs, powertrain_inputs, studies
 from .cycle_data import load_cycles
 from .inputs import (AXLE_GEAR_KEYS, FIELDS, MOTOR_KEYS, axle_gear_fields, REQUIREMENT_LISTS, SECTIONS, SPECIAL_KEYS,
                      STUDY_DEFAULTS, STUDY_FIELDS, TEXT_PATHS, TOP_LEVEL, MAX_FIG2_RANGES, RANGE_INPUTS, AmbiguousText,
@@ -302,7 +302,9 @@ def from_data(data, lines=None, source=None, base_dir=None) -> Inputs:
         if not isinstance(block, dict):
             raise err((section,), "must be a mapping of keys")
         known = by_section[section]
-        special = SPECIAL_KEYS.get(section, ())
+        special = SPECIAL_KEYS.get(section, ()) + {"battery": pack_inputs.PACK_KEYS,
+                                                   "drivetrain": pack_inputs.CONTROLLER_KEYS}.get(section, ())
+        pack = section == "battery" and pack_inputs.is_pack(block)
         for key in block:
             if key not in known and not (section == "requirements" and key in REQUIREMENT_LISTS) \
                     and key not in special:
@@ -311,6 +313,8 @@ def from_data(data, lines=None, source=None, base_dir=None) -> Inputs:
             if f is None:
                 _load_sub_block(block.get(key), (section, key), sub_blocks[(section, key)], inputs, lines, err)
                 continue
+            if pack and key in pack_inputs.REPLACED:
+                continue                         # set by the pack (load_pack refuses it if given)
             if key not in block or block[key] is None:
                 if f.required:
                     raise err(f.path, "missing required key")
@@ -319,6 +323,12 @@ def from_data(data, lines=None, source=None, base_dir=None) -> Inputs:
                 inputs.items[f.name] = _item(f, f.default, None, err)
                 continue
             inputs.items[f.name] = _item(f, block[key], lines.get(f.path), err)
+        if pack:
+            _load_pack(block, inputs, lines, err)
+        if section == "drivetrain":
+            for it in pack_inputs.load_controller(block, lambda f, raw: _item(f, raw, lines.get(f.path), err), err,
+                                                  inputs.pack_kind is not None):
+                inputs.items[it.name] = it
 
     _check_road_load(data["vehicle"], inputs, err)
     si = inputs.si
@@ -440,6 +450,17 @@ def _load_motors(data, inputs: Inputs, lines, err):
             raise err(("motor",), "requirements.acceleration needs a motor")
 
 
+def _load_pack(battery, inputs: Inputs, lines, err):
+    """A pack from cells or modules (io.pack_inputs): its input items, and the battery inputs of the paper's
+    models it sets (derived items of their schema fields)."""
+    items, kind, derived = pack_inputs.load_pack(battery, lambda f, raw: _item(f, raw, lines.get(f.path), err), err)
+    for it in items:
+        inputs.items[it.name] = it
+    inputs.pack_kind = kind
+    fields = {f.name: f for f in FIELDS}
+    inputs.derived_items = {n: InputItem(fields[n], v, "", v) for n, v in derived.items()}
+
+
 def _load_sub_block(block, path, known, inputs: Inputs, lines, err):
     """A nested block of scalar inputs (``vehicle.road_load``): all keys or none."""
     if block is None:
@@ -463,15 +484,16 @@ def _check_range(data: dict, inputs: Inputs, err):
     """The range model's inputs (RANGE_INPUTS): all of them, or none in a file with a motor (a dynamics-only
     study: the range sheets and rows then say why they are empty)."""
     fields = {f.name: f for f in FIELDS}
-    missing = [fields[n] for n in RANGE_INPUTS if n not in inputs.items]
+    needed = [n for n in RANGE_INPUTS if n not in inputs.derived_items]     # a pack sets the specific energy
+    missing = [fields[n] for n in needed if n not in inputs.items]
     if not missing:
         return
-    if len(missing) == len(RANGE_INPUTS) and inputs.motors:
+    if len(missing) == len(needed) and inputs.motors:
         if data.get("cycles"):
             raise err(("cycles",), "drive cycles need the range model's inputs (battery.specific_energy, "
                       "requirements.range, requirements.range_speed, requirements.average_grade)")
         return
-    if len(missing) == len(RANGE_INPUTS):
+    if len(missing) == len(needed):
         raise err(missing[0].path, "missing required key (a file without a motor is a range study: it needs "
                   "battery.specific_energy, requirements.range, requirements.range_speed and "
                   "requirements.average_grade)")

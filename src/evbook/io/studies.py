@@ -126,10 +126,11 @@ def dynamic_names():
 def default_sensitivity_inputs(inputs) -> tuple:
     """Numeric vehicle, environment, battery and drivetrain inputs with a non-zero value."""
     out = []
+    schema = set(FIELDS)            # not a pack's inputs (io.pack_inputs): counts and datasheets, not swept
     for item in inputs.items.values():
         f = item.field
-        if f.path[0] in ("vehicle", "environment", "battery", "drivetrain") and f.dimension != "choice" \
-                and item.si != 0:
+        if f in schema and f.path[0] in ("vehicle", "environment", "battery", "drivetrain") \
+                and f.dimension != "choice" and item.si != 0:
             out.append(item.name)
     return tuple(out)
 

@@ -50,6 +50,11 @@ DIMENSIONS = {
     "force_per_speed": ("[mass] / [time]", "N/(m/s)"),
     "force_per_speed_squared": ("[mass] / [length]", "N/(m/s)^2"),
     "angle": (None, "rad"),
+    # a battery from cells (evbook.io.pack_inputs)
+    "current": ("[current]", "A"),
+    "charge": ("[current] * [time]", "C"),
+    "resistance": ("[mass] * [length] ** 2 / [time] ** 3 / [current] ** 2", "ohm"),
+    "volume": ("[length] ** 3", "m^3"),
 }
 
 #: Units accepted for an angle (pint treats angles as dimensionless).

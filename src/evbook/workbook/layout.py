@@ -25,6 +25,7 @@ SHEET_TRACE = "Trace"
 SHEET_STUDIES = "Studies"
 SHEET_SENS = "Sensitivity"
 SHEET_CYCLES = "Cycles"
+SHEET_PACK = "Pack"
 
 #: Sheets whose cells are Python-computed results of the dynamic model and the studies (or formulas over them).
 PYTHON_RESULT_SHEETS = (SHEET_DYN, SHEET_TRACE, SHEET_STUDIES, SHEET_SENS)
@@ -193,6 +194,24 @@ class CyclesSheet:
     motor_copy: int = 5         # first of the three columns copying the motor table (speed, torque, efficiency)
 
 
+@dataclass(frozen=True)
+class PackSheet:
+    """Columns of the Pack sheet (a pack from cells): one row per quantity, its value under its defined name."""
+
+    header_row: int = 3
+    quantity: int = 0
+    symbol: int = 1
+    value: int = 2          # the value in SI: the defined name's cell
+    unit: int = 3
+    shown: int = 4          # the value in the unit a person reads
+    shown_unit: int = 5
+    name: int = 6
+    source: int = 7         # the closed form or source
+    headers: tuple = ("Quantity", "Symbol", "Value (SI)", "SI unit", "Value", "Unit", "Defined name",
+                      "Closed form or source")
+    widths: tuple = (58, 16, 14, 10, 12, 8, 34, 70)
+
+
 INPUTS = InputsSheet()
 MOTOR_TABLE = MotorTable()
 EFFICIENCY_TABLE = EfficiencyTable()
@@ -203,3 +222,4 @@ NAMES = NamesSheet()
 KEY = KeySheet()
 SIMULATED_WITH = SimulatedWith()
 CYCLES = CyclesSheet()
+PACK = PackSheet()

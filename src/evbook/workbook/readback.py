@@ -22,6 +22,7 @@ from ..io.xlsx_open import load_workbook, raised_by_parser
 from ..io.limits import MAX_NAME_CELLS, MAX_XLSX_BYTES, LimitExceeded, check_xlsx
 from ..io.safefile import open_regular, regular_file_problem
 from ..io import inputs as inputs_mod
+from ..io import pack_inputs
 from ..io.cycle_data import BUNDLED
 from ..io.inputs import format_number
 from ..io.loader import from_data
@@ -352,10 +353,15 @@ def read_raw(wb, source: str):
     if notes is not None:
         data["notes"] = notes
     fields = list(inputs_mod.FIELDS) + list(inputs_mod.STUDY_FIELDS)
+    pack = name_ref(wb, "battery_series") is not None      # a pack from cells: it sets battery.mass, ...
+    if pack:
+        fields = [f for f in fields if f.path[:1] != ("battery",) or f.path[-1] not in pack_inputs.REPLACED]
+        fields += pack_inputs.all_fields()
+    optional = {f.name for f in pack_inputs.all_fields()}      # the loader says what a pack misses
     for f in fields:
         ref = one(f.name, f.key)
         if ref is None:
-            if f.required and f.path[0] != "studies":
+            if f.required and f.path[0] != "studies" and f.name not in optional:
                 raise InputError(f.key, f"defined name {f.name} is missing or broken", source=source)
             continue
         sheet, _, row, _ = ref

@@ -29,13 +29,14 @@ from .book import Book
 from .build_record import write_record
 from .cell_values import shown_results
 from .layout import (REQUIREMENTS, SHEET_CALC, SHEET_CHECKS, SHEET_CYCLES, SHEET_DYN, SHEET_INPUTS, SHEET_KEY,
-                     SHEET_NAMES, SHEET_REQ, SHEET_SENS, SHEET_STUDIES, SHEET_SUMMARY, SHEET_SWEEPS, SHEET_TRACE)
+                     SHEET_NAMES, SHEET_PACK, SHEET_REQ, SHEET_SENS, SHEET_STUDIES, SHEET_SUMMARY, SHEET_SWEEPS, SHEET_TRACE)
 from .sheets.checks import write_checks
 from .sheets.cycles import write_cycles
 from .sheets.dynamic import write_dynamic
 from .sheets.inputs import write_inputs
 from .sheets.key import write_key
 from .sheets.names import write_names
+from .sheets.pack import write_pack
 from .sheets.requirements import write_requirements
 from .sheets.steady_state import write_steady_state
 from .sheets.studies import write_sensitivity, write_studies
@@ -70,6 +71,8 @@ class Writer:
         self.ws_key = book.add_sheet(SHEET_KEY)
         self.ws_inputs = book.add_sheet(SHEET_INPUTS)
         self.ws_calc = book.add_sheet(SHEET_CALC)
+        if inputs.pack_kind is not None:        # a pack from cells: its formulas set the battery inputs
+            self.ws_pack = book.add_sheet(SHEET_PACK)
         self.ws_req = book.add_sheet(SHEET_REQ)
         self.ws_sweeps = book.add_sheet(SHEET_SWEEPS)
         self.ws_checks = book.add_sheet(SHEET_CHECKS)
@@ -78,17 +81,21 @@ class Writer:
         #: an axle's motor table): (label, defined name, SI values), watched by the staleness flag
         self.motor_tables: list = []
         self.extra_sheets, self.extra_titles = [], {}
+        if inputs.pack_kind is not None:
+            self.extra_sheets.append((SHEET_PACK, "The battery pack from cells or modules: voltages, energy, mass, "
+                                                  "peak power with sag, currents and C-rates, charging (live)"))
+            self.extra_titles[self.ws_pack] = "Battery pack from cells or modules (live formulas)"
         if dynamic is not None:
             self.ws_dyn = book.add_sheet(SHEET_DYN)
             self.ws_trace = book.add_sheet(SHEET_TRACE)
-            self.extra_sheets = [
+            self.extra_sheets += [
                 (SHEET_DYN, "0-60 mph run (Python, eqs. 17-23): summary, requirement, the inputs it was "
                                "computed with and the staleness flag, the Fig. 9 battery-mass sweep"),
                 (SHEET_TRACE, f"Time trace of the 0-60 mph run every {TRACE_DT} s, with the Fig. 8 chart"),
             ]
-            self.extra_titles = {self.ws_dyn: "Dynamic model: full-throttle 0-60 mph (paper Section III, "
-                                              "eqs. 17-23), computed in Python",
-                                 self.ws_trace: "Trace of the 0-60 mph run (Python-computed)"}
+            self.extra_titles.update({self.ws_dyn: "Dynamic model: full-throttle 0-60 mph (paper Section III, "
+                                                   "eqs. 17-23), computed in Python",
+                                      self.ws_trace: "Trace of the 0-60 mph run (Python-computed)"})
         if cycles is not None:
             self.ws_cycles = book.add_sheet(SHEET_CYCLES)
             self.extra_sheets.append((SHEET_CYCLES, "Drive cycles (UDDS, HWFET, US06, WLTC, CSV): energy, "
@@ -157,6 +164,7 @@ class Writer:
             SHEET_CHECKS: {"header_rows": (3, 3), "fit": {"max_width": 110}},
             SHEET_NAMES: {"header_rows": (5, 5), "landscape": False},
             SHEET_TRACE: {"header_rows": (5, 5)},
+            SHEET_PACK: {"header_rows": (3, 3)},
         }
         summary = getattr(self, "summary_header", None)
         if summary:
@@ -190,6 +198,8 @@ def render(inputs: Inputs, results: dict | None = None, dynamic=None, derived=No
                cycles)
     write_inputs(w)
     write_steady_state(w)
+    if inputs.pack_kind is not None:
+        write_pack(w)
     write_requirements(w)
     write_sweeps(w)
     write_checks(w)

@@ -401,7 +401,7 @@ def si_cruise_torque(w) -> float:
 
 def _computed_with(w, row, stale_row, has_motor):
     """Inputs of the Python trace following beside their live values; the stale flag."""
-    b, ws, items = w.b, w.ws_cycles, w.inputs.items
+    b, ws, items = w.b, w.ws_cycles, w.inputs.named_items     # with the battery inputs a pack sets
     ws.write_string(row, 0, "Inputs the trace following was computed with (Python)", b.f_subtitle)
     row += 1
     for col, h in enumerate(CYCLES.headers):

@@ -189,7 +189,7 @@ def write_dynamic(w, dyn: DynamicResults):
 
 def _simulated_with(w, row, stale_row):
     """Inputs the run used (Python constants) beside their live values; the stale flag."""
-    b, ws, items = w.b, w.ws_dyn, w.inputs.items
+    b, ws, items = w.b, w.ws_dyn, w.inputs.named_items      # with the battery inputs a pack sets
     ws.write_string(row, 0, "Inputs the simulation was computed with", b.f_subtitle)
     row += 1
     c = SIMULATED_WITH

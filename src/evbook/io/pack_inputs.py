@@ -1,0 +1,294 @@
+"""A battery pack built from cells or modules: its input fields and their validation.
+
+Used by :mod:`evbook.io.loader`. The form::
+
+    battery:
+      series: 16                 # cells (or modules) in series
+      parallel: 1                # strings in parallel
+      usable_fraction: 0.9       # depth of discharge the BMS allows (absent: 1)
+      packaging_mass_fraction: 0.15   # enclosure, BMS, busbars, cooling per kg of cells (absent: 0)
+      module:                    # or cell: the unit the pack is built from, as its datasheet gives it
+        nominal_voltage: 22.8 V
+        max_voltage: 25.2 V
+        min_voltage: 16.8 V
+        capacity: 233 Ah
+        mass: 25.6 kg
+        continuous_current: 233 A     # or continuous_c_rate: 1   (per hour)
+        peak_current: 750 A           # or peak_c_rate: 3.2
+        internal_resistance: 6 mohm   # optional (absent: 0, no sag)
+        volume: 13.6 L                # optional
+        price: 1200                   # optional, per unit, in the currency of your choice
+      charging:                  # optional
+        ac_power: 6.6 kW              # on-board (AC) charger
+        dc_power: 50 kW               # DC fast charger
+        dc_voltage_min: 200 V         # the DC charger's output range
+        dc_voltage_max: 500 V
+        efficiency: 0.9               # grid to pack
+    drivetrain:
+      controller_voltage_min: 100 V   # optional: the motor controller's (inverter's) voltage window
+      controller_voltage_max: 400 V
+
+A pack sets the battery inputs of the paper's models, which the file must then leave out
+(:data:`REPLACED`): ``battery.mass`` = the pack's mass, ``battery.specific_energy`` = its usable energy over
+its mass, ``battery.max_power`` = its peak power at the empty voltage with the internal resistance's sag,
+``battery.voltage`` = its nominal voltage (the closed forms of :mod:`evbook.physics.pack`). Every scalar is
+an ordinary input item (an input cell with its defined name, ``battery_series``, ``battery_cell_capacity``, ...).
+"""
+
+from __future__ import annotations
+
+from difflib import get_close_matches
+
+from ..physics import pack as pk
+from .inputs import Field
+
+POS = dict(lower=0.0, lower_open=True)
+FRACTION = dict(lower=0.0, lower_open=True, upper=1.0, upper_open=False)
+SRC = "Datasheet (beyond the paper: a pack from cells)"
+
+#: The battery inputs a pack sets (they are then derived, not given), by key.
+REPLACED = ("mass", "specific_energy", "max_power", "voltage")
+#: The kinds of unit a pack is built from (the YAML key under battery and the defined names' stem).
+KINDS = ("cell", "module")
+#: Keys of battery that make it a pack from cells.
+PACK_KEYS = ("series", "parallel", "usable_fraction", "packaging_mass_fraction", "charging") + KINDS
+#: Keys of drivetrain for the controller's voltage window (only with a pack).
+CONTROLLER_KEYS = ("controller_voltage_min", "controller_voltage_max")
+
+PACK_FIELDS = {
+    "series": Field(("battery", "series"), "Cells (or modules) in series", "S", "count", SRC,
+                    "Number of cells or modules in series: pack voltage = S x cell voltage", lower=1,
+                    lower_open=False, upper=10000),
+    "parallel": Field(("battery", "parallel"), "Strings in parallel", "P", "count", SRC,
+                      "Number of parallel strings: pack capacity = P x cell capacity", lower=1, lower_open=False,
+                      upper=10000),
+    "usable_fraction": Field(("battery", "usable_fraction"), "Usable fraction of the energy (depth of discharge)",
+                             "u", "number", SRC, "Share of the nominal energy the BMS lets the car use "
+                             "(absent: 1, all of it)", required=False, default=1, **FRACTION),
+    "packaging_mass_fraction": Field(("battery", "packaging_mass_fraction"), "Packaging mass per mass of cells",
+                                     "f_pack", "number", SRC, "Enclosure, BMS, busbars, cooling as a fraction of "
+                                     "the cells' mass (absent: 0, cells only)", required=False, default=0,
+                                     lower=0.0, lower_open=False, upper=10.0),
+}
+
+
+def unit_fields(kind: str) -> dict:
+    """``{key: Field}`` of the unit the pack is built from, ``battery.cell`` or ``battery.module``."""
+    def f(key, label, symbol, dim, desc, **kw):
+        return Field(("battery", kind, key), f"{kind.capitalize()}: {label}", symbol, dim, SRC, desc, **kw)
+
+    return {
+        "nominal_voltage": f("nominal_voltage", "nominal voltage", "V_nom", "voltage",
+                             "Nominal (average) voltage of the datasheet, for the nominal energy", **POS),
+        "max_voltage": f("max_voltage", "maximum voltage (full)", "V_max", "voltage",
+                         "Charge voltage limit: the pack voltage at 100 % state of charge", **POS),
+        "min_voltage": f("min_voltage", "minimum voltage (cut-off, empty)", "V_min", "voltage",
+                         "Discharge cut-off voltage: the pack voltage when empty", **POS),
+        "capacity": f("capacity", "capacity", "Q", "charge", "Rated capacity (A*h)", **POS),
+        "mass": f("mass", "mass", "m_cell", "mass", "Mass of one unit", **POS),
+        "continuous_current": f("continuous_current", "continuous discharge current", "I_cont", "current",
+                                "Rated continuous discharge current (or continuous_c_rate)", required=False, **POS),
+        "continuous_c_rate": f("continuous_c_rate", "continuous discharge C-rate", "C_cont", "number",
+                               "Rated continuous discharge current per A*h of capacity, per hour (or "
+                               "continuous_current)", required=False, si_unit="1/h", **POS),
+        "peak_current": f("peak_current", "peak discharge current", "I_peak", "current",
+                          "Rated peak (pulse, ~10 s) discharge current (or peak_c_rate)", required=False, **POS),
+        "peak_c_rate": f("peak_c_rate", "peak discharge C-rate", "C_peak", "number",
+                         "Rated peak discharge current per A*h of capacity, per hour (or peak_current)",
+                         required=False, si_unit="1/h", **POS),
+        "internal_resistance": f("internal_resistance", "internal resistance", "R_cell", "resistance",
+                                 "DC internal resistance: the voltage sag I R under load (absent: 0)",
+                                 required=False, default="0 ohm", lower=0.0, lower_open=False),
+        "volume": f("volume", "volume", "V_cell", "volume", "Volume of one unit (optional)", required=False,
+                    **POS),
+        "price": f("price", "price", "c_cell", "number", "Price of one unit, in the currency of your choice "
+                   "(optional)", required=False, si_unit="currency", lower=0.0, lower_open=False),
+    }
+
+
+CHARGING_FIELDS = {
+    "ac_power": Field(("battery", "charging", "ac_power"), "On-board (AC) charger power", "P_ac", "power", SRC,
+                      "Power the on-board charger draws from the grid", required=False, **POS),
+    "dc_power": Field(("battery", "charging", "dc_power"), "DC fast-charger power", "P_dc", "power", SRC,
+                      "Power of the DC fast charger", required=False, **POS),
+    "dc_voltage_min": Field(("battery", "charging", "dc_voltage_min"), "DC charger: lowest output voltage",
+                            "U_dc,min", "voltage", SRC, "Lowest pack voltage the DC charger serves (many: ~200 V)",
+                            required=False, **POS),
+    "dc_voltage_max": Field(("battery", "charging", "dc_voltage_max"), "DC charger: highest output voltage",
+                            "U_dc,max", "voltage", SRC, "Highest pack voltage the DC charger serves",
+                            required=False, **POS),
+    "efficiency": Field(("battery", "charging", "efficiency"), "Charge efficiency (grid to pack)", "eta_ch",
+                        "number", SRC, "Share of the charger's power stored in the pack", required=False,
+                        **FRACTION),
+}
+
+CONTROLLER_FIELDS = {
+    "controller_voltage_min": Field(("drivetrain", "controller_voltage_min"),
+                                    "Motor controller: lowest operating voltage", "U_ctrl,min", "voltage", SRC,
+                                    "Lowest DC-link voltage of the controller (inverter): the pack under peak "
+                                    "load when empty must stay above it", required=False, **POS),
+    "controller_voltage_max": Field(("drivetrain", "controller_voltage_max"),
+                                    "Motor controller: highest operating voltage", "U_ctrl,max", "voltage", SRC,
+                                    "Highest DC-link voltage of the controller: the full pack must stay below it",
+                                    required=False, **POS),
+}
+
+
+def all_fields() -> list:
+    """Every field a pack may have (both kinds of unit), for reading a workbook back."""
+    out = list(PACK_FIELDS.values())
+    for kind in KINDS:
+        out += list(unit_fields(kind).values())
+    return out + list(CHARGING_FIELDS.values()) + list(CONTROLLER_FIELDS.values())
+
+
+def is_pack(battery) -> bool:
+    """Whether a battery block builds the pack from cells or modules."""
+    return isinstance(battery, dict) and any(battery.get(k) is not None for k in PACK_KEYS)
+
+
+def _unknown(block, path, allowed, err, what):
+    for key in block:
+        if key not in allowed:
+            close = get_close_matches(str(key), allowed, n=1, cutoff=0.6)
+            hint = f" (did you mean {close[0]!r}?)" if close else ""
+            raise err(path + (key,), f"unknown key{hint}; {what} takes {', '.join(allowed)}")
+
+
+def load_pack(battery: dict, make_item, err):
+    """The pack's input items (in sheet order), its kind (``"cell"`` or ``"module"``) and the battery
+    inputs it sets (``{name: SI value}`` for :data:`REPLACED`).
+
+    ``make_item(field, raw)`` is the loader's validation of one scalar (unit, bounds, plausibility).
+    """
+    given = [k for k in REPLACED if battery.get(k) is not None]
+    if given:
+        raise err(("battery", given[0]), "give either battery." + given[0] + " or a pack from cells (battery.series, "
+                  "parallel and cell or module), not both: the pack sets battery.mass, specific_energy, max_power "
+                  "and voltage")
+    kinds = [k for k in KINDS if battery.get(k) is not None]
+    if len(kinds) != 1:
+        raise err(("battery", "cell" if not kinds else kinds[1]),
+                  "a pack from cells needs exactly one of battery.cell or battery.module (the datasheet of the unit "
+                  "it is built from)" if not kinds else "give either battery.cell or battery.module, not both")
+    kind = kinds[0]
+    items = []
+    for key, f in PACK_FIELDS.items():
+        raw = battery.get(key)
+        if raw is None:
+            if f.required:
+                raise err(f.path, "missing required key (a pack from cells needs battery.series and "
+                          "battery.parallel)")
+            raw = f.default
+        items.append(make_item(f, raw))
+    block = battery[kind]
+    path = ("battery", kind)
+    fields = unit_fields(kind)
+    if not isinstance(block, dict):
+        raise err(path, "must be a mapping: nominal_voltage, max_voltage, min_voltage, capacity, mass, currents")
+    _unknown(block, path, tuple(fields), err, f"battery.{kind}")
+    unit = {}
+    for key, f in fields.items():
+        raw = block.get(key)
+        if raw is None:
+            if f.required:
+                raise err(f.path, "missing required key")
+            if f.default is None:
+                continue
+            raw = f.default
+        unit[key] = make_item(f, raw)
+    for current, rate in (("continuous_current", "continuous_c_rate"), ("peak_current", "peak_c_rate")):
+        if (current in unit) == (rate in unit):
+            raise err(path + (current,), f"give either {current} or {rate}" + (", not both" if current in unit
+                                                                                 else " (missing)"))
+    vmin, vnom, vmax = (unit[k] for k in ("min_voltage", "nominal_voltage", "max_voltage"))
+    if not vmin.si < vnom.si < vmax.si:
+        raise err(path + ("nominal_voltage",), f"the voltages must be min_voltage < nominal_voltage < max_voltage, "
+                  f"got {vmin.as_text} < {vnom.as_text} < {vmax.as_text}")
+    q_ah = unit["capacity"].si / pk.SECONDS_PER_HOUR
+    cont = rated_current(unit, "continuous", q_ah)
+    peak = rated_current(unit, "peak", q_ah)
+    if cont > peak:
+        raise err(path + ("continuous_current" if "continuous_current" in unit else "continuous_c_rate",),
+                  f"the continuous current ({cont:.6g} A) exceeds the peak current ({peak:.6g} A)")
+    items += list(unit.values())
+    charging = battery.get("charging")
+    if charging is not None:
+        items += _charging_items(charging, make_item, err)
+    si = {it.name: it.si for it in items}
+    return items, kind, model_inputs(si, kind)
+
+
+def rated_current(unit: dict, which: str, capacity_ah: float) -> float:
+    """The unit's rated ``continuous`` or ``peak`` current [A], given as a current or as a C-rate."""
+    if f"{which}_current" in unit:
+        return unit[f"{which}_current"].si
+    return unit[f"{which}_c_rate"].si * capacity_ah
+
+
+def _charging_items(block, make_item, err):
+    path = ("battery", "charging")
+    if not isinstance(block, dict):
+        raise err(path, "must be a mapping: ac_power, dc_power, dc_voltage_min, dc_voltage_max, efficiency")
+    _unknown(block, path, tuple(CHARGING_FIELDS), err, "battery.charging")
+    items = {k: make_item(f, block[k]) for k, f in CHARGING_FIELDS.items() if block.get(k) is not None}
+    if "efficiency" not in items:
+        raise err(path + ("efficiency",), "missing required key (the share of the charger's power stored in "
+                                          "the pack, e.g. 0.9)")
+    if "ac_power" not in items and "dc_power" not in items:
+        raise err(path, "give ac_power (on-board charger), dc_power (DC fast charger) or both")
+    dc = [k for k in ("dc_power", "dc_voltage_min", "dc_voltage_max") if k in items]
+    if dc and len(dc) != 3:
+        missing = next(k for k in ("dc_power", "dc_voltage_min", "dc_voltage_max") if k not in items)
+        raise err(path + (missing,), "missing required key (a DC fast charger needs dc_power, dc_voltage_min and "
+                                     "dc_voltage_max)")
+    if dc and not items["dc_voltage_min"].si < items["dc_voltage_max"].si:
+        raise err(path + ("dc_voltage_max",), f"must be above dc_voltage_min ({items['dc_voltage_min'].as_text})")
+    return list(items.values())
+
+
+def load_controller(drivetrain: dict, make_item, err, has_pack: bool):
+    """``drivetrain.controller_voltage_min`` and ``_max`` (both or none; only with a pack)."""
+    given = {k: drivetrain.get(k) for k in CONTROLLER_KEYS if drivetrain.get(k) is not None}
+    if not given:
+        return []
+    if not has_pack:
+        raise err(("drivetrain", next(iter(given))), "the controller's voltage window is checked against a pack "
+                  "from cells (battery.series, parallel and cell or module); this file gives battery.voltage")
+    if len(given) != 2:
+        missing = next(k for k in CONTROLLER_KEYS if k not in given)
+        raise err(("drivetrain", missing), "missing required key (the controller's voltage window needs "
+                                           "controller_voltage_min and controller_voltage_max)")
+    items = [make_item(CONTROLLER_FIELDS[k], given[k]) for k in CONTROLLER_KEYS]
+    if not items[0].si < items[1].si:
+        raise err(("drivetrain", "controller_voltage_max"), f"must be above controller_voltage_min "
+                                                            f"({items[0].as_text})")
+    return items
+
+
+def model_inputs(si: dict, kind: str) -> dict:
+    """The battery inputs of the paper's models that a pack sets, ``{name: SI value}``:
+    ``battery_mass`` [kg], ``battery_specific_energy`` [J/kg] (usable energy / mass),
+    ``battery_max_power`` [W] (at the empty voltage with sag) and ``battery_voltage`` [V] (nominal)."""
+    u = f"battery_{kind}_"
+    s, p = si["battery_series"], si["battery_parallel"]
+    q = si[u + "capacity"]
+    units = {k.replace(u, ""): v for k, v in si.items() if k.startswith(u)}
+    units = {k: _Si(v) for k, v in units.items()}
+    peak = rated_current(units, "peak", q / pk.SECONDS_PER_HOUR)
+    mass = pk.pack_mass(s, p, si[u + "mass"], si["battery_packaging_mass_fraction"])
+    energy = pk.usable_energy(pk.pack_energy(s, p, si[u + "nominal_voltage"], q), si["battery_usable_fraction"])
+    return {
+        "battery_mass": mass,
+        "battery_specific_energy": energy / mass,
+        "battery_max_power": pk.peak_power(s, p, peak, si[u + "min_voltage"], si[u + "internal_resistance"]),
+        "battery_voltage": pk.pack_voltage(s, si[u + "nominal_voltage"]),
+    }
+
+
+class _Si:
+    """An SI value where :func:`rated_current` expects an input item."""
+
+    def __init__(self, si):
+        self.si = si
+
