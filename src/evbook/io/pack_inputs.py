@@ -205,9 +205,8 @@ def load_pack(battery: dict, make_item, err):
     if not vmin.si < vnom.si < vmax.si:
         raise err(path + ("nominal_voltage",), f"the voltages must be min_voltage < nominal_voltage < max_voltage, "
                   f"got {vmin.as_text} < {vnom.as_text} < {vmax.as_text}")
-    q_ah = unit["capacity"].si / pk.SECONDS_PER_HOUR
-    cont = rated_current(unit, "continuous", q_ah)
-    peak = rated_current(unit, "peak", q_ah)
+    unit_si = {it.name: it.si for it in unit.values()}
+    cont, peak = rated_current(unit_si, kind, "continuous"), rated_current(unit_si, kind, "peak")
     if cont > peak:
         raise err(path + ("continuous_current" if "continuous_current" in unit else "continuous_c_rate",),
                   f"the continuous current ({cont:.6g} A) exceeds the peak current ({peak:.6g} A)")
@@ -219,11 +218,13 @@ def load_pack(battery: dict, make_item, err):
     return items, kind, model_inputs(si, kind)
 
 
-def rated_current(unit: dict, which: str, capacity_ah: float) -> float:
-    """The unit's rated ``continuous`` or ``peak`` current [A], given as a current or as a C-rate."""
-    if f"{which}_current" in unit:
-        return unit[f"{which}_current"].si
-    return unit[f"{which}_c_rate"].si * capacity_ah
+def rated_current(si: dict, kind: str, which: str) -> float:
+    """The unit's rated ``continuous`` or ``peak`` current [A] from SI inputs, given as a current or as a
+    C-rate (per hour, times the capacity in A*h)."""
+    u = f"battery_{kind}_"
+    if u + f"{which}_current" in si:
+        return si[u + f"{which}_current"]
+    return si[u + f"{which}_c_rate"] * si[u + "capacity"] / pk.SECONDS_PER_HOUR
 
 
 def _charging_items(block, make_item, err):
@@ -273,9 +274,7 @@ def model_inputs(si: dict, kind: str) -> dict:
     u = f"battery_{kind}_"
     s, p = si["battery_series"], si["battery_parallel"]
     q = si[u + "capacity"]
-    units = {k.replace(u, ""): v for k, v in si.items() if k.startswith(u)}
-    units = {k: _Si(v) for k, v in units.items()}
-    peak = rated_current(units, "peak", q / pk.SECONDS_PER_HOUR)
+    peak = rated_current(si, kind, "peak")
     mass = pk.pack_mass(s, p, si[u + "mass"], si["battery_packaging_mass_fraction"])
     energy = pk.usable_energy(pk.pack_energy(s, p, si[u + "nominal_voltage"], q), si["battery_usable_fraction"])
     return {
@@ -284,11 +283,3 @@ def model_inputs(si: dict, kind: str) -> dict:
         "battery_max_power": pk.peak_power(s, p, peak, si[u + "min_voltage"], si[u + "internal_resistance"]),
         "battery_voltage": pk.pack_voltage(s, si[u + "nominal_voltage"]),
     }
-
-
-class _Si:
-    """An SI value where :func:`rated_current` expects an input item."""
-
-    def __init__(self, si):
-        self.si = si
-

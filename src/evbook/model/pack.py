@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 from ..io.pack_inputs import rated_current
 from ..physics import pack as pk
+from ..physics.pack_sizing import derive_configuration
 
 HOUR = pk.SECONDS_PER_HOUR
 #: Relative slack of a current against its rating: a run at the battery's power limit draws the rated peak
@@ -41,7 +42,7 @@ class PackRow:
 BEYOND = "beyond the pack's power when empty"
 
 
-def _current_rows(section, key, label, power_formula, power, si, u, rating_name, rating):
+def _current_rows(section, key, label, power_formula, power, si, u, rating_name, rating, kind="cell"):
     """Pack and cell current and C-rate at a battery power, with the verdict against the cell's rating."""
     v, r = si["pack_voltage_empty"], si["pack_resistance"]
     pack_i = pk.current_at_power(power, v, r)
@@ -57,11 +58,11 @@ def _current_rows(section, key, label, power_formula, power, si, u, rating_name,
         PackRow(p + "current", f"Pack current at it, empty, with sag", "I", f'=IF({w}^2>=4*pack_resistance*{p}power,'
                 f'2*{p}power/({w}+SQRT({w}^2-4*pack_resistance*{p}power)),"{BEYOND}")', pack_i if ok else BEYOND,
                 "A", "smaller root of P = I (S V_min - I R_pack): I = 2P / (V + sqrt(V^2 - 4 R P))", None, section),
-        PackRow(p + "cell_current", "Cell current", "I_cell", f"=IF(ISNUMBER({p}current),{p}current/battery_parallel,"
+        PackRow(p + "cell_current", f"{kind.capitalize()} current", "I_cell", f"=IF(ISNUMBER({p}current),{p}current/battery_parallel,"
                 f"{p}current)", cell_i, "A", "I / P", None, section),
-        PackRow(p + "c_rate", "Cell C-rate", "C", f"=IF(ISNUMBER({p}cell_current),{p}cell_current/({u}capacity/3600),"
+        PackRow(p + "c_rate", f"{kind.capitalize()} C-rate", "C", f"=IF(ISNUMBER({p}cell_current),{p}cell_current/({u}capacity/3600),"
                 f"{p}cell_current)", rate, "1/h", "I_cell / Q [A*h]", None, section),
-        PackRow(p + "status", f"Cell current within the {'continuous' if key == 'cruise' else 'peak'} rating",
+        PackRow(p + "status", f"{kind.capitalize()} current within the {'continuous' if key == 'cruise' else 'peak'} rating",
                 "I_cell <= I_rated", f'=IF(ISNUMBER({p}cell_current),IF({p}cell_current<={rating_name}*(1+1E-9),'
                 f'"PASS","FAIL"),"FAIL")', status, "PASS/FAIL", "1e-9: a run at the power limit draws the rated "
                 "current, to rounding", None, section),
@@ -82,8 +83,7 @@ def pack_rows(inputs, results: dict, dynamic=None, cycles=None) -> list:
     s, p = si["battery_series"], si["battery_parallel"]
     q, r_cell, vmin = si[u + "capacity"], si[u + "internal_resistance"], si[u + "min_voltage"]
     unit_items = {k[len(u):]: it for k, it in items.items() if k.startswith(u)}
-    cont = rated_current(unit_items, "continuous", q / HOUR)
-    peak = rated_current(unit_items, "peak", q / HOUR)
+    cont, peak = rated_current(si, kind, "continuous"), rated_current(si, kind, "peak")
     what = kind
     sec = f"The pack: {s} in series x {p} in parallel ({kind}s of the datasheet)"
 
@@ -165,18 +165,18 @@ def pack_rows(inputs, results: dict, dynamic=None, cycles=None) -> list:
     si.update({row.name: row.value for row in rows})
     sec = "Currents and C-rates (the pack empty, the worst case)"
     rows += _current_rows(sec, "cruise", "at the maximum cruise speed", "=cruise_battery_draw",
-                          results["cruise_battery_draw"], si, u, "pack_cell_continuous_rating", cont)
+                          results["cruise_battery_draw"], si, u, "pack_cell_continuous_rating", cont, kind)
     if dynamic is not None:
         rows += _current_rows(sec, "zero_to_sixty", "peak of the 0-60 mph run (Dynamic sheet, Python)",
                               "=peak_battery_power*1000", dynamic.run.peak_battery_power, si, u, "pack_cell_peak_rating",
-                              peak)
+                              peak, kind)
     if cycles is not None and cycles.rows:
         names = ",".join(f"cycle_{row.cycle.name}_peak_power" for row in cycles.rows)
         wheel = max(row.result.peak_power for row in cycles.rows)
         power = wheel / si["drivetrain_efficiency"] + si["drivetrain_auxiliary_power"]
         rows += _current_rows(sec, "cycles", "peak of the drive cycles (wheel power / eta + P_aux)",
                               f"=MAX({names})*1000/drivetrain_efficiency+drivetrain_auxiliary_power", power, si, u,
-                              "pack_cell_peak_rating", peak)
+                              "pack_cell_peak_rating", peak, kind)
     si.update({row.name: row.value for row in rows})
     if "drivetrain_controller_voltage_min" in si:
         sec = "Voltage window of the motor controller"
@@ -218,3 +218,32 @@ def _charging_rows(si, e_use, v_full, v_empty) -> list:
                             "PASS" if ok else "FAIL", "PASS/FAIL", "battery.charging.dc_voltage_min and _max", None,
                             sec))
     return rows
+
+
+def configuration(inputs, dynamic=None):
+    """The smallest configuration of the pack's unit that meets every requirement at once
+    (:func:`evbook.physics.pack_sizing.derive_configuration`), with the vehicle's motors when it has them."""
+    powertrain = dynamic.powertrain if dynamic is not None else None
+    return derive_configuration(inputs.si, inputs.pack_kind, powertrain, inputs.acceleration if powertrain else ())
+
+
+#: Words of each requirement of the derived configuration, and the name of the cell that judges the
+#: configuration given (None: a formula of its own, see :func:`given_status`).
+REQUIREMENT_WORDS = {
+    "range": ("Driving range (eqs. 11-15) with the pack's mass and energy", "req_status_max_distance"),
+    "cruise_current": ("Cell current at the maximum cruise speed, empty, within the continuous rating",
+                       "pack_cruise_status"),
+    "zero_to_sixty": ("0-60 mph time with the pack's mass and peak power", "zero_to_sixty_status"),
+    "window_full": ("Full pack within the controller's highest voltage", "pack_window_full_status"),
+    "window_empty": ("Empty pack at peak power above the controller's lowest voltage", "pack_window_empty_status"),
+}
+
+
+def given_status(key: str, acceleration=None) -> tuple:
+    """(words, Excel formula) of the PASS/FAIL of the configuration given for requirement ``key``."""
+    if key in REQUIREMENT_WORDS:
+        words, name = REQUIREMENT_WORDS[key]
+        return words, f"={name}"
+    name = f"{key}_time"                                   # an acceleration target's simulated time
+    return (f"Acceleration {key.removeprefix('acceleration_').replace('_', ' to ')} with the pack's mass and "
+            f"peak power", f'=IF(AND(ISNUMBER({name}),N({name})<={key}_target),"PASS","FAIL")')

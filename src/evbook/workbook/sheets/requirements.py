@@ -16,6 +16,7 @@ from ..cell_values import NOT_AVAILABLE, status_text
 from ..layout import REQUIREMENTS, SHEET_REQ
 from .acceleration import write_acceleration
 from .derived import write_derived
+from .pack import write_pack_requirements
 from ..formula_meaning import constant
 
 # ---------------------------------------------------------------------------
@@ -156,6 +157,8 @@ def write_requirements(w):
         row = write_derived(w, row)
     if w.acceleration is not None:
         row = write_acceleration(w, row)
+    if w.inputs.pack_kind is not None:
+        row = write_pack_requirements(w, row + 1)
     w.req_end_row = row + 1
 
 

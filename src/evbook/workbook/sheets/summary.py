@@ -14,6 +14,7 @@ from __future__ import annotations
 from ...model.equations import NO_RANGE_WORDS
 from .. import numformat
 from ..layout import SHEET_SUMMARY
+from .pack import write_pack_summary
 
 #: Chart size on the Summary [px]: three side by side fill a landscape page.
 CHART_W, CHART_H = 470, 300
@@ -174,6 +175,8 @@ def write_summary(w):
         b.colour_status(ws, row, 5)
         ws.write_string(row, 6, "0-60 mph time", b.f_name)
         row += 1
+    if w.inputs.pack_kind is not None:
+        row = write_pack_summary(w, row + 1)
     ws.write_string(row, 0, "Master check (every check on the Checks sheet)", b.f_subtitle)
     b.formula(ws, row, 5, "=checks_master", w.checks_value, b.f_check)
     b.colour_bool(ws, row, 5)
