@@ -239,3 +239,17 @@ def test_the_battery_sheet_defines_the_four_model_inputs_as_formulas(tmp_path):
         assert formula in wb[sheet][ref.replace("$", "")].value
     sheet, _ = next(iter(wb.defined_names["battery_series"].destinations))
     assert sheet == SHEET_INPUTS
+
+
+def test_a_pack_workbook_exports_and_reads_back_to_the_same_inputs(tmp_path):
+    data = pack_vehicle()
+    src = write_yaml(tmp_path / "p.yaml", data)
+    book, back = tmp_path / "p.xlsx", tmp_path / "back.yaml"
+    assert CliRunner().invoke(main, ["build", str(src), "-o", str(book)]).exit_code == 0
+    assert CliRunner().invoke(main, ["export", str(book), "-o", str(back)]).exit_code == 0
+    from evbook.io.loader import load as load_file
+    from evbook.workbook.readback import read_inputs
+    original = load_file(src)
+    for again in (load_file(back), read_inputs(book)):
+        assert again.si == original.si and again.pack_kind == "cell"
+    assert "mass" not in yaml.safe_load(back.read_text())["battery"]       # the pack sets it

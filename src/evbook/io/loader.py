@@ -4,8 +4,10 @@ An input file is YAML (see ``templates/f150.yaml``). Every dimensional value
 is a string ``"<number> <unit>"`` parsed with pint; dimensionless values are
 plain numbers. Validation happens here, at the boundary: the physics functions
 trust their arguments. The schema itself is in :mod:`evbook.io.inputs`; the
-``studies:`` block is validated by :mod:`evbook.io.studies`. Nothing here
-imports the physics.
+``studies:`` block is validated by :mod:`evbook.io.studies`, a pack from cells by
+:mod:`evbook.io.pack_inputs`. Nothing here imports the physics but its closed forms
+of a pack (:mod:`evbook.physics.pack`, numpy only, in the base layer), which set the
+battery inputs a pack replaces.
 """
 
 from __future__ import annotations

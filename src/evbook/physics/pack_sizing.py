@@ -37,6 +37,8 @@ MAX_MASS_RATIO = 10.0
 RATING_SLACK = 1e-9
 #: Unit counts of the geometric grid that finds where an acceleration target is first met.
 GRID_POINTS = 160
+#: Candidate unit counts run at once (one vectorised acceleration run per target).
+BATCH = 256
 
 
 @dataclass(frozen=True)
@@ -191,19 +193,27 @@ def derive_configuration(si: dict, kind: str, powertrain=None, acceleration=()) 
         return config
     n_min = max(nd.cells for nd in needs)
     choices = list(range(lo_s, hi_s + 1)) if lo_s is not None else [int(si["battery_series"])]
-    # every count from n_min up to the first whole number of strings of the largest series count beyond it
-    # (and at least 4 x n_min): the acceleration targets are met on a band of counts, not from one on
-    n_hi = min(limit, max(4 * n_min, max(choices) * (math.ceil(n_min / max(choices)) + 1)))
-    counts = np.arange(n_min, n_hi + 1)
-    ok = np.ones(counts.shape, dtype=bool)
-    bands = {}
-    for need, fast_enough in accel:
-        this = np.asarray(fast_enough(counts), dtype=bool)
-        bands[need.key] = int(counts[this].max()) if this.any() else None
-        ok &= this
-    meets = set(int(c) for c in counts[ok])
-    found = sorted((s_ * p_, -s_) for s_ in choices for p_ in range(max(1, math.ceil(n_min / s_)), n_hi // s_ + 1)
-                   if s_ * p_ in meets)
+    # the candidates in order of their unit count (the highest S first among equals), up to 4 x n_min or the
+    # first whole number of strings beyond it; the acceleration targets are met on a band of counts, not from
+    # one count on, so the candidates are run in batches until one meets them all
+    top_s = max(choices)
+    n_hi = min(limit, max(4 * n_min, top_s * (math.ceil(n_min / top_s) + 1)))
+    candidates = sorted((s_ * p_, -s_) for s_ in choices for p_ in range(max(1, math.ceil(n_min / s_)),
+                                                                       n_hi // s_ + 1))
+    totals = sorted({units for units, _ in candidates})
+    meets, bands = set(), {}
+    for k in range(0, len(totals), BATCH):
+        batch = np.array(totals[k:k + BATCH])
+        ok = np.ones(batch.shape, dtype=bool)
+        for need, fast_enough in accel:
+            this = np.asarray(fast_enough(batch), dtype=bool)
+            if this.any():
+                bands[need.key] = max(bands.get(need.key, 0), int(batch[this].max()))
+            ok &= this
+        meets |= {int(c) for c in batch[ok]}
+        if meets:
+            break
+    found = [c for c in candidates if c[0] in meets]
     if not found:
         band = [f"{nd.label} needs {nd.cells}" + (f" to {bands[nd.key]}" if bands.get(nd.key) else
                                                    " or more" if nd.key not in bands else "") + " units"
