@@ -247,3 +247,20 @@ def given_status(key: str, acceleration=None) -> tuple:
     name = f"{key}_time"                                   # an acceleration target's simulated time
     return (f"Acceleration {key.removeprefix('acceleration_').replace('_', ' to ')} with the pack's mass and "
             f"peak power", f'=IF(AND(ISNUMBER({name}),N({name})<={key}_target),"PASS","FAIL")')
+
+
+def configuration_figures(si: dict, kind: str, series: int, parallel: int) -> dict:
+    """The pack's headline figures for ``series`` x ``parallel`` units of the datasheet in ``si`` (SI): what
+    the Pack sheet's formulas give for that configuration (:mod:`evbook.physics.pack`)."""
+    u = f"battery_{kind}_"
+    peak, vmin, r = rated_current(si, kind, "peak"), si[u + "min_voltage"], si[u + "internal_resistance"]
+    current = parallel * pk.peak_cell_current(peak, vmin, r)
+    return {
+        "pack_voltage_full": pk.pack_voltage(series, si[u + "max_voltage"]),
+        "pack_voltage_at_peak": pk.loaded_voltage(pk.pack_voltage(series, vmin), pk.pack_resistance(series, parallel, r),
+                                                  current),
+        "pack_energy_usable": pk.usable_energy(pk.pack_energy(series, parallel, si[u + "nominal_voltage"],
+                                                              si[u + "capacity"]), si["battery_usable_fraction"]),
+        "pack_mass": pk.pack_mass(series, parallel, si[u + "mass"], si["battery_packaging_mass_fraction"]),
+        "pack_peak_power": pk.peak_power(series, parallel, peak, vmin, r),
+    }

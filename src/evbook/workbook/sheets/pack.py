@@ -8,7 +8,7 @@ cells every other sheet's formulas read for the battery: with a pack they are fo
 
 from __future__ import annotations
 
-from ...model.pack import configuration, given_status, pack_rows
+from ...model.pack import configuration, configuration_figures, given_status, pack_rows
 from ..cell_values import status_text
 from ..layout import PACK, REQUIREMENTS, SHEET_PACK, SHEET_REQ
 
@@ -152,15 +152,19 @@ def write_pack_summary(w, row: int) -> int:
     ws.write_string(row, 6, cfg.sets_size or cfg.words, b.f_name)
     row += 1
     v = {name: pr.value for name, (_, pr) in w.pack_rows.items()}
-    for label, formula, value, unit in (
-            ("Pack voltage, full / empty at peak power", '=TEXT(pack_voltage_full,"0")&" / "&TEXT(pack_voltage_at_peak,'
-             '"0")', f"{v['pack_voltage_full']:.0f} / {v['pack_voltage_at_peak']:.0f}", "V"),
-            ("Usable energy", "=pack_energy_usable/3600000", v["pack_energy_usable"] / 3.6e6, "kWh"),
-            ("Pack mass", "=pack_mass", v["pack_mass"], "kg"),
-            ("Peak power, empty", "=pack_peak_power/1000", v["pack_peak_power"] / 1000, "kW")):
+    d = configuration_figures(w.si, w.inputs.pack_kind, cfg.series, cfg.parallel) if cfg.feasible else None
+    for label, formula, key, scale, unit in (
+            ("Pack voltage, full", "=pack_voltage_full", "pack_voltage_full", 1.0, "V"),
+            ("Pack voltage at peak power, empty (with sag)", "=pack_voltage_at_peak", "pack_voltage_at_peak", 1.0, "V"),
+            ("Usable energy", "=pack_energy_usable/3600000", "pack_energy_usable", 3.6e6, "kWh"),
+            ("Pack mass", "=pack_mass", "pack_mass", 1.0, "kg"),
+            ("Peak power, empty", "=pack_peak_power/1000", "pack_peak_power", 1000.0, "kW")):
         ws.write_string(row, 0, label, b.f_text)
-        b.formula(ws, row, 1, formula, value, b.f_output if isinstance(value, float) else b.f_formula_gen)
+        b.formula(ws, row, 1, formula, v[key] / scale, b.f_output)
         ws.write_string(row, 2, unit, b.f_text)
+        if d is not None:                    # the derived configuration's (Python, physics.pack)
+            ws.write_number(row, 3, d[key] / scale, b.f_python)
+            ws.write_string(row, 4, unit, b.f_text)
         row += 1
     keys = [nd.key for nd in cfg.needs] + (["window_full", "window_empty"] if cfg.series_range[0] is not None
                                            else [])
