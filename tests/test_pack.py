@@ -253,3 +253,16 @@ def test_a_pack_workbook_exports_and_reads_back_to_the_same_inputs(tmp_path):
     for again in (load_file(back), read_inputs(book)):
         assert again.si == original.si and again.pack_kind == "cell"
     assert "mass" not in yaml.safe_load(back.read_text())["battery"]       # the pack sets it
+
+
+def test_a_drive_cycle_beyond_the_peak_rating_is_a_fail_on_the_sheet():
+    """US06's peak wheel power / eta (about 186 kW for the F-150) is above this pack's 161.28 kW when empty."""
+    inputs, m, v = rows_of(pack_vehicle(cycles=True))
+    wheel = max(r.result.peak_power for r in m.cycles.rows)
+    power = wheel / 0.75 + 300.0                                     # eta = 0.75, P_aux = 300 W (the template)
+    assert v["pack_cycles_power"] == pytest.approx(power, rel=1e-12)
+    assert power > 161280.0
+    # above the matched-load power 240^2 / (4 x 0.048) = 300 kW the current would not exist; below it, the
+    # current exceeds the 800 A at which the pack gives its 161.28 kW
+    assert power < 240 ** 2 / (4 * 0.048)
+    assert v["pack_cycles_cell_current"] > 20 and v["pack_cycles_status"] == "FAIL"
