@@ -52,17 +52,20 @@ def _current_rows(section, key, label, power_formula, power, si, u, rating_name,
     status = "PASS" if ok and cell_i <= rating * (1 + RATING_SLACK) else "FAIL"
     p = f"pack_{key}_"
     w = "pack_voltage_empty"
+    unit = kind.capitalize()
     return [
         PackRow(p + "power", f"Battery power: {label}", "P_b", power_formula, power, "W", "see the formula",
                 (1000.0, "kW"), section),
-        PackRow(p + "current", f"Pack current at it, empty, with sag", "I", f'=IF({w}^2>=4*pack_resistance*{p}power,'
+        PackRow(p + "current", "Pack current at it, empty, with sag", "I", f'=IF({w}^2>=4*pack_resistance*{p}power,'
                 f'2*{p}power/({w}+SQRT({w}^2-4*pack_resistance*{p}power)),"{BEYOND}")', pack_i if ok else BEYOND,
                 "A", "smaller root of P = I (S V_min - I R_pack): I = 2P / (V + sqrt(V^2 - 4 R P))", None, section),
-        PackRow(p + "cell_current", f"{kind.capitalize()} current", "I_cell", f"=IF(ISNUMBER({p}current),{p}current/battery_parallel,"
-                f"{p}current)", cell_i, "A", "I / P", None, section),
-        PackRow(p + "c_rate", f"{kind.capitalize()} C-rate", "C", f"=IF(ISNUMBER({p}cell_current),{p}cell_current/({u}capacity/3600),"
-                f"{p}cell_current)", rate, "1/h", "I_cell / Q [A*h]", None, section),
-        PackRow(p + "status", f"{kind.capitalize()} current within the {'continuous' if key == 'cruise' else 'peak'} rating",
+        PackRow(p + "cell_current", f"{unit} current", "I_cell",
+                f"=IF(ISNUMBER({p}current),{p}current/battery_parallel,{p}current)", cell_i, "A", "I / P", None,
+                section),
+        PackRow(p + "c_rate", f"{unit} C-rate", "C",
+                f"=IF(ISNUMBER({p}cell_current),{p}cell_current/({u}capacity/3600),{p}cell_current)", rate, "1/h",
+                "I_cell / Q [A*h]", None, section),
+        PackRow(p + "status", f"{unit} current within the {'continuous' if key == 'cruise' else 'peak'} rating",
                 "I_cell <= I_rated", f'=IF(ISNUMBER({p}cell_current),IF({p}cell_current<={rating_name}*(1+1E-9),'
                 f'"PASS","FAIL"),"FAIL")', status, "PASS/FAIL", "1e-9: a run at the power limit draws the rated "
                 "current, to rounding", None, section),
@@ -87,13 +90,13 @@ def pack_rows(inputs, results: dict, dynamic=None, cycles=None) -> list:
     what = kind
     sec = f"The pack: {s} in series x {p} in parallel ({kind}s of the datasheet)"
 
-    def rating(which, value):
+    def rating(which):
         if f"{which}_current" in unit_items:
             return f"={u}{which}_current", f"rated (battery.{kind}.{which}_current)"
         return f"={u}{which}_c_rate*{u}capacity/3600", f"C-rate x Q [A*h] (battery.{kind}.{which}_c_rate)"
 
-    cont_f, cont_src = rating("continuous", cont)
-    peak_f, peak_src = rating("peak", peak)
+    cont_f, cont_src = rating("continuous")
+    peak_f, peak_src = rating("peak")
     v_full, v_nom, v_empty = (pk.pack_voltage(s, si[u + k]) for k in ("max_voltage", "nominal_voltage", "min_voltage"))
     capacity = pk.pack_capacity(p, q)
     e_nom = pk.pack_energy(s, p, si[u + "nominal_voltage"], q)
@@ -132,7 +135,8 @@ def pack_rows(inputs, results: dict, dynamic=None, cycles=None) -> list:
                 f"=IF({u}internal_resistance>0,MIN(pack_cell_peak_rating,{u}min_voltage/(2*{u}internal_resistance)),"
                 "pack_cell_peak_rating)", i_cell_peak, "A", "the peak rating, or the matched load V_min / (2 R) if "
                 "lower", None, sec),
-        PackRow("pack_peak_current", "Pack current at the peak power", "I_pk", "=battery_parallel*pack_peak_cell_current",
+        PackRow("pack_peak_current", "Pack current at the peak power", "I_pk",
+                "=battery_parallel*pack_peak_cell_current",
                 i_peak, "A", "P x I_cell,pk", None, sec),
         PackRow("pack_voltage_at_peak", "Pack voltage at the peak power, empty (with sag)", "U_pk",
                 "=pack_voltage_empty-pack_peak_current*pack_resistance", v_sag, "V", "U = S V_min - I R_pack "
@@ -143,7 +147,8 @@ def pack_rows(inputs, results: dict, dynamic=None, cycles=None) -> list:
                 "=battery_parallel*pack_cell_continuous_rating", p * cont, "A", "P x I_cont", None, sec),
     ]
     if u + "price" in si:
-        rows.append(PackRow("pack_price", "Price of the cells", "c_pack", f"=pack_cells*{u}price", s * p * si[u + "price"],
+        rows.append(PackRow("pack_price", "Price of the cells", "c_pack", f"=pack_cells*{u}price",
+                            s * p * si[u + "price"],
                             "currency", "N x price (cells or modules only)", None, sec))
     if u + "volume" in si:
         rows.append(PackRow("pack_cell_volume", "Volume of the cells", "V_pack", f"=pack_cells*{u}volume",
@@ -168,8 +173,8 @@ def pack_rows(inputs, results: dict, dynamic=None, cycles=None) -> list:
                           results["cruise_battery_draw"], si, u, "pack_cell_continuous_rating", cont, kind)
     if dynamic is not None:
         rows += _current_rows(sec, "zero_to_sixty", "peak of the 0-60 mph run (Dynamic sheet, Python)",
-                              "=peak_battery_power*1000", dynamic.run.peak_battery_power, si, u, "pack_cell_peak_rating",
-                              peak, kind)
+                              "=peak_battery_power*1000", dynamic.run.peak_battery_power, si, u,
+                              "pack_cell_peak_rating", peak, kind)
     if cycles is not None and cycles.rows:
         names = ",".join(f"cycle_{row.cycle.name}_peak_power" for row in cycles.rows)
         wheel = max(row.result.peak_power for row in cycles.rows)
@@ -257,8 +262,8 @@ def configuration_figures(si: dict, kind: str, series: int, parallel: int) -> di
     current = parallel * pk.peak_cell_current(peak, vmin, r)
     return {
         "pack_voltage_full": pk.pack_voltage(series, si[u + "max_voltage"]),
-        "pack_voltage_at_peak": pk.loaded_voltage(pk.pack_voltage(series, vmin), pk.pack_resistance(series, parallel, r),
-                                                  current),
+        "pack_voltage_at_peak": pk.loaded_voltage(pk.pack_voltage(series, vmin),
+                                                  pk.pack_resistance(series, parallel, r), current),
         "pack_energy_usable": pk.usable_energy(pk.pack_energy(series, parallel, si[u + "nominal_voltage"],
                                                               si[u + "capacity"]), si["battery_usable_fraction"]),
         "pack_mass": pk.pack_mass(series, parallel, si[u + "mass"], si["battery_packaging_mass_fraction"]),

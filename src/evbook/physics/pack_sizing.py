@@ -165,7 +165,7 @@ def derive_configuration(si: dict, kind: str, powertrain=None, acceleration=()) 
     needs.append(Need("cruise_current", "cell current at the maximum cruise speed within the continuous rating", n,
                       "" if n else f"no pack up to {limit} units carries the cruise power within the continuous "
                                    "rating"))
-    accel = []                  # (Need, the counts that meet it over [first, examined]: a bool array)
+    accel = []                  # (Need, its predicate over an array of unit counts)
     if powertrain is not None:
         p_unit = pk.peak_power(1, 1, peak, vmin, r_cell)
         for key, label, v_from, v_to, within in targets_of(si, acceleration):
