@@ -215,6 +215,15 @@ def test_bad_pack_input_is_one_line_and_exit_2(tmp_path, change, key, words):
     assert out.read_bytes() == b"an existing file"
 
 
+def test_charging_without_a_pack_is_one_line(tmp_path):
+    data = template_data()
+    data["battery"]["charging"] = {"ac_power": "7 kW", "efficiency": 0.9}
+    src = write_yaml(tmp_path / "bad.yaml", data)
+    r = CliRunner().invoke(main, ["build", str(src), "-o", str(tmp_path / "x.xlsx")])
+    assert r.exit_code == 2 and len(r.output.strip().splitlines()) == 1, r.output
+    assert "battery.charging" in r.output and "needs a pack from cells" in r.output
+
+
 def test_controller_window_needs_both_ends_and_a_pack(tmp_path):
     for data, key in ((pack_vehicle(controller_voltage_min="200 V"), "drivetrain.controller_voltage_max"),
                       ({**template_data(), "drivetrain": {**template_data()["drivetrain"],

@@ -161,6 +161,9 @@ def load_pack(battery: dict, make_item, err):
 
     ``make_item(field, raw)`` is the loader's validation of one scalar (unit, bounds, plausibility).
     """
+    if not any(battery.get(k) is not None for k in PACK_KEYS if k != "charging"):
+        raise err(("battery", "charging"), "needs a pack from cells (battery.series, parallel and cell or module): "
+                  "the charge times and the DC charger's voltage check use the pack's energy and voltages")
     given = [k for k in REPLACED if battery.get(k) is not None]
     if given:
         raise err(("battery", given[0]), "give either battery." + given[0] + " or a pack from cells (battery.series, "
