@@ -9,6 +9,8 @@ count as a user would, saves, and ``check`` and ``build --from`` follow it.
 
 from __future__ import annotations
 
+import math
+
 import pytest
 import yaml
 from click.testing import CliRunner
@@ -153,3 +155,37 @@ def test_libreoffice_typed_parallel_count_is_live_checked_and_rebuilt(tesla_book
     r = run("diff", reference, rebuilt)
     assert r.exit_code == 0, r.output
     assert load(TESLA).si["battery_mass"] * 2 == pytest.approx(value_of(rebuilt, "battery_mass"), rel=1e-12)
+
+
+def test_the_counts_of_a_range_study_follow_eq_15_and_the_cruise_current_by_hand():
+    """No motor (a range study), no controller window: the series count 96 is kept and P derived.
+
+    Per cell (tests/test_pack.py's datasheet): m' = 48 g x 1.25 = 0.06 kg, usable energy 3.6 V x 3 A*h x 0.8,
+    so D_se = 31104 J / 0.06 kg = 518.4 kJ/kg. The range needs the paper's eq. 15 mass, W_b,min / m' cells;
+    the cruise needs a cell current 2p / (V_min + sqrt(V_min^2 - 4 R p)) <= 10 A, p = P_b / N, P_b = (D_A +
+    f_r g (W0 + N m')) V / eta at 80 mph (eqs. 2-4).
+    """
+    from test_pack import PACK, pack_vehicle
+
+    data = pack_vehicle()
+    del data["motor"]
+    inputs = loads(yaml.safe_dump(data, sort_keys=False), source="t.yaml")
+    cfg = configuration(inputs, None)
+    rho = 0.00236 * 14.59390293720636 / 0.3048 ** 3            # slug/ft^3 -> kg/m^3
+    area, cd, fr, g, eta = 34 * 0.3048 ** 2, 0.45, 0.015, 9.80665, 0.75
+    w0, d = 4000 * 0.45359237, 100 * 1609.344
+    m_cell, dse = 0.048 * 1.25, 3.6 * 3 * 3600 * 0.8 / (0.048 * 1.25)
+    drag_range = 0.5 * rho * (40 * 0.44704) ** 2 * cd * area
+    w_min = d * (drag_range + g * fr * w0) / (eta * dse - d * g * fr)      # eq. 15, theta* = 0
+    n_range = math.ceil(w_min / m_cell)
+    v = 80 * 0.44704
+
+    def cell_current(n):
+        p = (0.5 * rho * v ** 2 * cd * area + fr * g * (w0 + n * m_cell)) * v / eta / n
+        disc = 2.5 ** 2 - 4 * 0.02 * p          # below 0: beyond a cell's matched-load power V^2 / 4R
+        return 2 * p / (2.5 + math.sqrt(disc)) if disc >= 0 else math.inf
+
+    n_cruise = next(n for n in range(1, 100000) if cell_current(n) <= 10)
+    needs = {nd.key: nd.cells for nd in cfg.needs}
+    assert needs == {"range": n_range, "cruise_current": n_cruise}
+    assert (cfg.series, cfg.parallel) == (PACK["series"], math.ceil(max(n_range, n_cruise) / 96))
