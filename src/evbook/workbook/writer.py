@@ -166,6 +166,9 @@ class Writer:
             SHEET_TRACE: {"header_rows": (5, 5)},
             SHEET_PACK: {"header_rows": (3, 3)},
         }
+        cycles = getattr(self, "cycles_print_extent", None)
+        if cycles:
+            out[SHEET_CYCLES] = {"header_rows": None, "last_row": cycles[0], "last_col": cycles[1]}
         summary = getattr(self, "summary_header", None)
         if summary:
             out[SHEET_SUMMARY] = {"header_rows": None}

@@ -1,6 +1,6 @@
 """The Requirements sheet: vehicle requirements -> component requirements, the candidate, margin and PASS/FAIL.
 
-The output names (the contract of the README) are defined here; the derived requirements and the acceleration targets follow (:mod:`.derived`, :mod:`.acceleration`). Columns: :data:`evbook.workbook.layout.REQUIREMENTS`.
+The output names (the contract of docs/output-names.md) are defined here; the derived requirements and the acceleration targets follow (:mod:`.derived`, :mod:`.acceleration`). Columns: :data:`evbook.workbook.layout.REQUIREMENTS`.
 """
 
 from __future__ import annotations
@@ -17,6 +17,7 @@ from ..layout import REQUIREMENTS, SHEET_REQ
 from .acceleration import write_acceleration
 from .derived import write_derived
 from .pack import write_pack_requirements
+from .towing import write_towing
 from ..formula_meaning import constant
 
 # ---------------------------------------------------------------------------
@@ -157,6 +158,7 @@ def write_requirements(w):
         row = write_derived(w, row)
     if w.acceleration is not None:
         row = write_acceleration(w, row)
+    row = write_towing(w, row)
     if w.inputs.pack_kind is not None:
         row = write_pack_requirements(w, row + 1)
     w.req_end_row = row + 1
