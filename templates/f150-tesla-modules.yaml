@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../docs/evbook.schema.json
 # Ford F-150 battery-electric conversion with salvaged Tesla Model S modules: the vehicle of the paper
 # "Requirement Development for Electrical Vehicles Using Simulation Tools" with a battery a converter can buy.
 # Everything but the battery, the charger and the controller's voltage window is templates/f150.yaml.

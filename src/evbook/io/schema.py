@@ -25,6 +25,7 @@ from .cycle_data import BUNDLED
 from .inputs import (FIELDS, MAX_FIG2_RANGES, SECTIONS, STUDY_DEFAULTS, STUDY_FIELDS,
                      Field, describe_bounds, motor_fields, motor_option_fields, range_field, target_fields)
 from .limits import MAX_DESCRIPTION_CHARS, MAX_MOTOR_ROWS, MAX_NAME_CHARS, MAX_NOTES_CHARS, MAX_SWEEPS
+from .pack_inputs import CHARGING_FIELDS, CONTROLLER_FIELDS, KINDS, PACK_FIELDS, REPLACED, unit_fields
 from .powertrain_inputs import TARGET_KEYS
 from .studies import OUTPUTS, TORQUE_SCALE
 from .units import DIMENSIONS
@@ -57,6 +58,10 @@ EXAMPLE_UNITS = {
     "force_per_speed": ("0.2282 lbf/mph", "2.3 N/(m/s)"),
     "force_per_speed_squared": ("0.03257 lbf/mph^2", "0.35 kg/m"),
     "angle": ("0 deg", "6 %"),
+    "current": ("450 A",),
+    "charge": ("233 Ah", "3.2 A*h"),
+    "resistance": ("3.6 mohm",),
+    "volume": ("13 L",),
 }
 
 
@@ -149,6 +154,41 @@ def _vehicle_road_load_rule() -> list:
         {"title": "the paper's road load (C_D, f_r)", "required": paper, "not": {"required": ["road_load"]}},
         {"title": "a measured road load (coastdown)", "required": ["road_load", "frontal_area"],
          "not": {"anyOf": [{"required": ["drag_coefficient"]}, {"required": ["rolling_resistance_coefficient"]}]}},
+    ]
+
+
+def _object(fields: dict, description: str) -> dict:
+    """A closed object of scalar fields ``{key: Field}``, its required keys required."""
+    out = {"description": description, "type": "object", "additionalProperties": False,
+           "properties": {k: field_schema(f) for k, f in fields.items()}}
+    required = [k for k, f in fields.items() if f.required]
+    if required:
+        out["required"] = required
+    return out
+
+
+def _pack() -> dict:
+    """The keys of a battery pack from cells or modules (:mod:`evbook.io.pack_inputs`)."""
+    out = {k: field_schema(f) for k, f in PACK_FIELDS.items()}
+    for kind in KINDS:
+        out[kind] = _object(unit_fields(kind), f"The datasheet of the {kind} the pack is built from: voltages, "
+                            "capacity, mass, continuous and peak current (or C-rates), optional internal "
+                            "resistance, volume and price")
+    out["charging"] = _object(CHARGING_FIELDS, "Optional chargers: on-board (AC) power, DC fast-charger power and "
+                              "voltage range, charge efficiency (docs/battery-pack.md)")
+    return out
+
+
+def _battery_rule() -> list:
+    """Either the paper's battery (mass, max_power, voltage, and specific_energy for the range) or a pack from
+    cells or modules, which sets those four (the loader's ``io.pack_inputs.load_pack``)."""
+    pack_keys = ["series", "parallel", *KINDS, "usable_fraction", "packaging_mass_fraction", "charging"]
+    return [
+        {"title": "the paper's battery (mass, specific energy, power, voltage)",
+         "required": ["mass", "max_power", "voltage"], "not": {"anyOf": [{"required": [k]} for k in pack_keys]}},
+        {"title": "a pack from cells or modules", "required": ["series", "parallel"],
+         "oneOf": [{"required": [k]} for k in KINDS],
+         "not": {"anyOf": [{"required": [k]} for k in REPLACED]}},
     ]
 
 
@@ -302,7 +342,8 @@ def json_schema() -> dict:
                    "geometry, tyres, driven axle. Give drag_coefficient and rolling_resistance_coefficient (the "
                    "paper's), or road_load (measured), not both; frontal_area either way",
         "environment": "Air, gravity, road friction and grade for cruise and acceleration",
-        "battery": "The candidate battery pack",
+        "battery": "The candidate battery: the paper's mass, specific energy, maximum power and voltage, or a "
+                   "pack from cells or modules (series, parallel, cell or module) that sets those four",
         "drivetrain": "Battery-to-wheel efficiency, gear, and the drive-cycle terms",
         "requirements": "The vehicle-level requirements: range, cruise speed, 0-60 mph time, gradeability. "
                         "range, range_speed, average_grade and battery.specific_energy are the range model's "
@@ -312,8 +353,12 @@ def json_schema() -> dict:
                               "range_cycle": {"type": "string", "description": "One of the cycles: the range "
                                               "requirement is also checked on that drive cycle",
                                               "examples": list(BUNDLED)}}}
+    extra["battery"] = _pack()
+    extra["drivetrain"] = {k: field_schema(f) for k, f in CONTROLLER_FIELDS.items()}
     sections = {s: _section(by_section[s], extra.get(s), words[s]) for s in SECTIONS}
     sections["vehicle"]["oneOf"] = _vehicle_road_load_rule()
+    sections["battery"].pop("required", None)              # the paper's keys, or a pack's
+    sections["battery"]["oneOf"] = _battery_rule()
     props = {
         "name": {**_text("The vehicle's name: sheet headers, chart titles, output file name", MAX_NAME_CHARS),
                  "minLength": 1},
