@@ -29,7 +29,8 @@ TEMPLATE = ROOT / "templates" / "f150.yaml"
 LB, FT, MPH = 0.45359237, 0.3048, 0.44704
 RHO = 0.00236 * LB * 9.80665 / FT / FT ** 3
 
-pytestmark = pytest.mark.skipif(shutil.which("git") is None, reason="git is not installed")
+pytestmark = [pytest.mark.skipif(shutil.which("git") is None, reason="git is not installed"),
+              pytest.mark.repository]
 
 
 def wheel_power(speed_mph: float) -> float:
