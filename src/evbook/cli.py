@@ -342,18 +342,22 @@ def review(old: Path, new: Path, fmt, markdown_out, json_out, max_bytes, fail_on
     try:
         chosen, tolerances = _review_setup(fail_on, tol_file, tol_specs)
         r = rv(values_of(old), values_of(new), tolerances)
-        bound = max_bytes or DEFAULT_MAX_BYTES
-
-        def text_of(kind):
-            if kind == "markdown":
-                return render_markdown(r, chosen, bound)
-            if kind == "json":
-                return render_json(r, chosen)
-            return render_text(r, chosen)
-        _emit(fmt, text_of, markdown_out, json_out)
+        _emit(fmt, _renderer(r, chosen, max_bytes or DEFAULT_MAX_BYTES, render_markdown, render_json, render_text),
+              markdown_out, json_out)
     except EvbookError as exc:
         _fail(exc)
     sys.exit(exit_code(r, chosen))
+
+
+def _renderer(report, chosen, bound, markdown, json_, text):
+    """``text_of(kind)`` for :func:`_emit`: the report as markdown (within ``bound`` bytes), JSON or text."""
+    def text_of(kind):
+        if kind == "markdown":
+            return markdown(report, chosen, bound)
+        if kind == "json":
+            return json_(report, chosen)
+        return text(report, chosen)
+    return text_of
 
 
 @main.command("review-repo")
@@ -380,15 +384,8 @@ def review_repo(paths: tuple, base: str, repo: Path, fmt, markdown_out, json_out
     try:
         chosen, tolerances = _review_setup(fail_on, tol_file, tol_specs, root=repo)
         r = run(repo, base, tolerances, paths=paths)
-        bound = max_bytes or DEFAULT_MAX_BYTES
-
-        def text_of(kind):
-            if kind == "markdown":
-                return render_repo_markdown(r, chosen, bound)
-            if kind == "json":
-                return render_repo_json(r, chosen)
-            return render_repo_text(r, chosen)
-        _emit(fmt, text_of, markdown_out, json_out)
+        _emit(fmt, _renderer(r, chosen, max_bytes or DEFAULT_MAX_BYTES, render_repo_markdown, render_repo_json,
+                             render_repo_text), markdown_out, json_out)
     except EvbookError as exc:
         _fail(exc)
     sys.exit(r.exit_code(chosen))

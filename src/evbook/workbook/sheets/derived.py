@@ -176,6 +176,15 @@ def _supplier_block(w, row):
     return row
 
 
+def block_heading(w, row, title):
+    """A Requirements block's title (after a blank row) and its column headers; return the first row below."""
+    ws, c = w.ws_req, REQUIREMENTS
+    ws.write_string(row + 1, c.requirement, title, w.b.f_subtitle)
+    for col, h in enumerate(c.block_headers):
+        ws.write_string(row + 2, col, h, w.b.f_header)
+    return row + 3
+
+
 def rating_sum(si, key, scale=""):
     """Live sum of the motors' ``key`` ratings (``motor_continuous_power``, ...), or None when none is given."""
     names = [f"{b}_{key}" for b in MOTOR_BLOCK_NAMES if si.get(f"{b}_{key}") is not None]
@@ -192,12 +201,8 @@ def _continuous_block(w, row):
         return row
     b, ws, si, c = w.b, w.ws_req, w.si, REQUIREMENTS
     ratings = duty.ratings
-    ws.write_string(row + 1, c.requirement, "Continuous duty: the motors' datasheet ratings (IEC 60034-1 S1 "
-                    "continuous; peak duration) against the demands that last", b.f_subtitle)
-    row += 2
-    for col, h in enumerate(c.block_headers):
-        ws.write_string(row, col, h, b.f_header)
-    row += 1
+    row = block_heading(w, row, "Continuous duty: the motors' datasheet ratings (IEC 60034-1 S1 continuous; "
+                        "peak duration) against the demands that last")
     measured = "vehicle_road_load_a" in si
     v_g, v_c = "requirements_grade_speed", "requirements_cruise_speed"
     omega = f"({v_g}*drivetrain_gear_ratio/vehicle_wheel_radius)"

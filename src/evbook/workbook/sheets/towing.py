@@ -13,7 +13,8 @@ import math
 
 from ...model.equations import rolling_formula, speed_part_formulas
 from ..layout import REQUIREMENTS, SHEET_REQ, cell
-from .derived import rating_sum
+from ...physics.derive import motor_ratings
+from .derived import block_heading, rating_sum
 
 T = "requirements_towing_"
 
@@ -34,17 +35,11 @@ def write_towing(w, row: int) -> int:
         return row
     b, ws, c = w.b, w.ws_req, REQUIREMENTS
     measured = "vehicle_road_load_a" in si
-    ws.write_string(row + 1, c.requirement, "Towing (beyond the paper): eqs. 1-4 and 11 with the trailer's mass and "
-                    "frontal area", b.f_subtitle)
-    row += 2
-    for col, h in enumerate(c.block_headers):
-        ws.write_string(row, col, h, b.f_header)
-    row += 1
+    row = block_heading(w, row, "Towing (beyond the paper): eqs. 1-4 and 11 with the trailer's mass and frontal area")
     speed = w.typed_target(f"{T}speed")
     grade = w.typed_target(f"{T}grade")
     continuous = rating_sum(si, "continuous_power", "/1000")
-    cont_value = sum(si[f"{blk}_continuous_power"] for blk in ("motor", "front_motor", "rear_motor")
-                     if si.get(f"{blk}_continuous_power") is not None) / 1000
+    cont_value = motor_ratings(si).get("continuous_power", 0.0) / 1000
     rows = [
         ("Towing speed and grade", grade, "towing_road_load", "Road load with the trailer (eqs. 1-3)",
          "=" + force_formula(f"{T}grade", measured), r["towing_road_load"], "N", None, None),
