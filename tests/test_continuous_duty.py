@@ -30,14 +30,13 @@ def _rated(tmp_path, name="rated", **motor):
 
 
 def _demand_by_hand(si, speed, grade):
-    """Eqs. 1-4: P = (f_r m g + m g sin(theta) + 1/2 rho C_D A V^2) V [W] and T = P r / (V G) [N*m]."""
+    """Eqs. 1-4: P = (f_r m g + m g sin(theta) + 1/2 rho C_D A V^2) V [W] and the wheel torque F r [N*m]."""
     m = si["vehicle_mass"] + si["battery_mass"]
     g = si["environment_gravity"]
     force = (si["vehicle_rolling_resistance_coefficient"] * m * g + m * g * math.sin(grade)
              + 0.5 * si["environment_air_density"] * speed ** 2 * si["vehicle_drag_coefficient"]
              * si["vehicle_frontal_area"])
-    power = force * speed
-    return power, power * si["vehicle_wheel_radius"] / (speed * si["drivetrain_gear_ratio"])
+    return force * speed, force * si["vehicle_wheel_radius"]
 
 
 def test_time_above_a_level_of_a_piecewise_linear_signal():
@@ -64,18 +63,21 @@ def test_demands_and_verdicts_by_hand(rated_book):
     cruise_p, cruise_t = _demand_by_hand(si, si["requirements_cruise_speed"], si["environment_grade"])
     grade_p, grade_t = _demand_by_hand(si, si["requirements_grade_speed"], si["requirements_grade"])
     assert v["cruise_motor_power"] == pytest.approx(cruise_p / 1000, rel=1e-9)
-    assert v["rated_motor_torque"] == pytest.approx(cruise_t, rel=1e-9)
-    assert v["grade_motor_power"] == pytest.approx(grade_p / 1000, rel=1e-9)
-    assert v["grade_motor_torque"] == pytest.approx(grade_t, rel=1e-9)
-    expect = {"cruise_power": cruise_p <= 41e3, "cruise_torque": cruise_t <= 150.0,
-              "grade_power": grade_p <= 41e3, "grade_torque": grade_t <= 150.0}
+    assert v["cruise_wheel_torque"] == pytest.approx(cruise_t, rel=1e-9)
+    assert v["grade_wheel_power"] == pytest.approx(grade_p / 1000, rel=1e-9)
+    assert v["grade_wheel_torque"] == pytest.approx(grade_t, rel=1e-9)
+    # the F-150's one motor on the 10:1 drivetrain gear, no gear efficiency given (eta_g = 1)
+    power_cap, torque_cap = 41e3, 150.0 * 10
+    expect = {"cruise_power": cruise_p <= power_cap, "cruise_torque": cruise_t <= torque_cap,
+              "grade_power": grade_p <= power_cap, "grade_torque": grade_t <= torque_cap}
     for stem, ok in expect.items():
         assert v[f"req_status_continuous_{stem}"] == ("PASS" if ok else "FAIL"), stem
+    assert v["req_margin_continuous_grade_torque"] == pytest.approx(torque_cap - grade_t, rel=1e-9)
     # the F-150 needs ~51 kW to hold 80 mph: the 41 kW continuous rating does not hold it
     assert v["req_status_continuous_cruise_power"] == "FAIL"
     for cycle in ("udds", "hwfet", "us06", "wltc_3b"):
         assert v[f"req_status_continuous_cycle_{cycle}_rms_torque"] == (
-            "PASS" if v[f"cycle_{cycle}_rms_torque"] <= 150.0 else "FAIL")
+            "PASS" if v[f"cycle_{cycle}_rms_torque"] * 10 <= torque_cap else "FAIL")
 
 
 def test_time_above_continuous_power_in_the_0_60_run_against_an_independent_integration(rated_book):
@@ -149,3 +151,29 @@ def test_an_awd_vehicle_gives_every_motors_rating_or_none(tmp_path):
     cruise_p, _ = _demand_by_hand(si, si["requirements_cruise_speed"], si["environment_grade"])
     # the two motors' ratings hold the cruise together: 60 + 70 kW against ~51 kW
     assert v["req_status_continuous_cruise_power"] == ("PASS" if cruise_p <= 130e3 else "FAIL") == "PASS"
+
+
+def test_two_motors_on_gears_of_their_own_add_up_at_the_wheels(tmp_path):
+    """Front 7:1 at 95 %, rear 12:1 at 97 %: the motors' continuous wheel torque is
+    0.95 x 7 x 120 + 0.97 x 12 x 90 N*m and their wheel power 0.95 x 40 + 0.97 x 50 kW, by hand; the
+    drivetrain's 10:1 gear (which drives neither motor) does not enter."""
+    data = template_data()
+    motor = {"description": "datasheet motor", "peak_torque": "300 N*m", "peak_power": "120 kW",
+             "max_speed": "14000 rpm", "efficiency": 0.92}
+    del data["motor"]
+    data["vehicle"]["driven_axle"] = "all"
+    data["front_motor"] = dict(motor, gear_ratio=7.0, gear_efficiency=0.95, continuous_power="40 kW",
+                               continuous_torque="120 N*m")
+    data["rear_motor"] = dict(motor, gear_ratio=12.0, gear_efficiency=0.97, continuous_power="50 kW",
+                              continuous_torque="90 N*m")
+    y = write_yaml(tmp_path / "awd.yaml", data)
+    build_workbook(y, tmp_path / "awd.xlsx")
+    v = named_values(tmp_path / "awd.xlsx")
+    si = load(y).si
+    torque_cap = 0.95 * 7 * 120 + 0.97 * 12 * 90
+    power_cap = 0.95 * 40e3 + 0.97 * 50e3
+    grade_p, grade_t = _demand_by_hand(si, si["requirements_grade_speed"], si["requirements_grade"])
+    assert v["req_margin_continuous_grade_torque"] == pytest.approx(torque_cap - grade_t, rel=1e-9)
+    assert v["req_margin_continuous_grade_power"] == pytest.approx((power_cap - grade_p) / 1000, rel=1e-9)
+    cruise_p, _ = _demand_by_hand(si, si["requirements_cruise_speed"], si["environment_grade"])
+    assert v["req_status_continuous_cruise_power"] == ("PASS" if cruise_p <= power_cap else "FAIL")

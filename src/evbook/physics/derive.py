@@ -624,8 +624,7 @@ def gear_ratio_speed_limit(si, motor):
 
 def axle_ratio(si, axle) -> float:
     """The gear ratio of one axle's motor [-]: its own (``<axle>_motor_gear_ratio``), else the drivetrain's."""
-    own = si.get(f"{axle}_motor_gear_ratio")
-    return own if own is not None else si["drivetrain_gear_ratio"]
+    return si[ratio_name(si, axle)]
 
 
 def _driven(powertrain):
@@ -1105,18 +1104,55 @@ def component_requirements(si, motor, run=None):
 MOTOR_BLOCK_NAMES = ("motor", "front_motor", "rear_motor")
 
 
-def motor_ratings(si) -> dict:
-    """The motors' duty ratings added up: ``{"continuous_power" [W], "continuous_torque" [N*m]: sum over the
-    motors, "peak_duration" [s]: the shortest}`` of the ratings the input gives (absent keys left out).
+def gear_inputs(si, block) -> tuple:
+    """The input names (ratio, efficiency or None) of a motor block's reduction gear: an axle motor's own
+    (``front_motor_gear_ratio`` ...) where given, else the drivetrain's (no efficiency: the lossless eq. 21)."""
+    def name(key):
+        own = f"{block}_{key}"
+        if block != "motor" and si.get(own) is not None:
+            return own
+        return f"drivetrain_{key}" if si.get(f"drivetrain_{key}") is not None else None
+    return name("gear_ratio") or "drivetrain_gear_ratio", name("gear_efficiency")
 
-    The sums hold the motors together against one demand (the controller shares the torque; with one gear
-    ratio the motor torques add at the shaft speed G V / r).
+
+def axle_gear(si, block) -> tuple:
+    """(G [-], eta_g [-]) of a motor block's reduction gear (:func:`gear_inputs`; eta_g 1 where none is given)."""
+    ratio, eff = gear_inputs(si, block)
+    return si[ratio], (si[eff] if eff else 1.0)
+
+
+def ratio_name(si, axle=None) -> str:
+    """The input name of the gear ratio in use on ``axle`` ("front", "rear"), or for ``axle`` None of the ratio
+    the driven axles share: the first axle's own where given, else the drivetrain's."""
+    if axle is not None:
+        return gear_inputs(si, f"{axle}_motor")[0]
+    return next((f"{a}_motor_gear_ratio" for a in ("front", "rear") if si.get(f"{a}_motor_gear_ratio") is not None),
+                "drivetrain_gear_ratio")
+
+
+def motor_ratings(si) -> dict:
+    """The motors' duty ratings, held together at the wheels (absent keys left out):
+
+    - ``continuous_power`` [W]: sum of P_S1 at the shafts (against the 0-60 run's shaft power);
+    - ``continuous_wheel_power`` [W]: sum of eta_g,i P_S1,i, what the motors deliver at the wheels;
+    - ``continuous_wheel_torque`` [N*m]: sum of eta_g,i G_i T_S1,i, the wheel torque (eq. 21's F r);
+    - ``peak_duration`` [s]: the shortest.
+
+    At the wheels the motors add whatever their reductions (a motor per axle with its own gear): the
+    controller shares the demand between them.
     """
     out = {}
-    for key, combine in (("continuous_power", sum), ("continuous_torque", sum), ("peak_duration", min)):
-        given = [si[f"{b}_{key}"] for b in MOTOR_BLOCK_NAMES if si.get(f"{b}_{key}") is not None]
-        if given:
-            out[key] = float(combine(given))
+    blocks = [b for b in MOTOR_BLOCK_NAMES if si.get(f"{b}_continuous_power") is not None]
+    if blocks:
+        out["continuous_power"] = float(sum(si[f"{b}_continuous_power"] for b in blocks))
+        out["continuous_wheel_power"] = float(sum(axle_gear(si, b)[1] * si[f"{b}_continuous_power"] for b in blocks))
+    blocks = [b for b in MOTOR_BLOCK_NAMES if si.get(f"{b}_continuous_torque") is not None]
+    if blocks:
+        out["continuous_wheel_torque"] = float(sum(axle_gear(si, b)[0] * axle_gear(si, b)[1]
+                                                   * si[f"{b}_continuous_torque"] for b in blocks))
+    given = [si[f"{b}_peak_duration"] for b in MOTOR_BLOCK_NAMES if si.get(f"{b}_peak_duration") is not None]
+    if given:
+        out["peak_duration"] = float(min(given))
     return out
 
 
@@ -1144,18 +1180,18 @@ def time_above(time, value, level) -> float:
 
 @dataclass(frozen=True)
 class ContinuousDuty:
-    """Demands on the motors held against their continuous ratings (see :func:`continuous_duty`).
+    """Demands at the wheels held against the motors' continuous ratings (see :func:`continuous_duty`).
 
     Attributes
     ----------
     ratings : dict
         :func:`motor_ratings` (SI).
     cruise_power, cruise_torque : float
-        At the maximum cruise speed on ``environment_grade``: P = F V (eq. 4) [W], T = P r / (V G) [N*m].
+        At the maximum cruise speed on ``environment_grade``: P = F V (eq. 4) [W] and the wheel torque F r [N*m].
     grade_power, grade_torque : float
-        Climbing ``requirements_grade`` at ``requirements_grade_speed`` (eqs. 1-4) [W], [N*m].
+        Climbing ``requirements_grade`` at ``requirements_grade_speed`` (eqs. 1-4): F V [W], F r [N*m].
     time_above_continuous_power : float
-        Time of the 0-60 mph run with the motors' power above their continuous power [s]; nan without one.
+        Time of the 0-60 mph run with the motors' shaft power above their continuous power [s]; nan without one.
     """
 
     ratings: dict
@@ -1172,24 +1208,25 @@ def continuous_duty(si, trace) -> ContinuousDuty:
     Parameters
     ----------
     si : dict
-        SI inputs: the motors' ratings (``<block>_continuous_power`` [W] ...), ``requirements_cruise_speed``,
+        SI inputs: the motors' ratings (``<block>_continuous_power`` [W] ...) and gears, ``requirements_cruise_speed``,
         ``requirements_grade_speed`` [m/s], ``requirements_grade``, ``environment_grade`` [rad],
-        ``drivetrain_gear_ratio`` [-], ``vehicle_wheel_radius`` [m] and the road-load inputs.
+        ``vehicle_wheel_radius`` [m] and the road-load inputs.
     trace : PowertrainTrace
         The 0-60 mph run in time (:func:`evbook.physics.powertrain_run.zero_to_sixty`).
 
     Notes
     -----
     The road load is the steady-state model's (eqs. 1-3, static weight in R_x as in the paper), so the cruise
-    demand is the SteadyState sheet's rated motor power (eq. 4). Motor torque at a wheel speed: the shaft
-    turns at omega = G V / r, so T = P / omega (no gear loss, as eq. 4).
+    demand is the SteadyState sheet's rated power P = F V (eq. 4). The demands are taken at the wheels (power
+    F V, torque F r) and the ratings carried there through each motor's gear (eta_g P_S1 and eta_g G T_S1,
+    eq. 21: F = eta_g G T / r), so motors on reductions of their own add up.
     """
     ratings = motor_ratings(si)
-    r, g = si["vehicle_wheel_radius"], si["drivetrain_gear_ratio"]
+    r = si["vehicle_wheel_radius"]
 
     def demand(speed, grade):
-        power = float(road_load_force(si, speed, grade)) * speed                # eqs. 1-4
-        return power, power * r / (speed * g)
+        force = float(road_load_force(si, speed, grade))                       # eqs. 1-3
+        return force * speed, force * r                                       # eq. 4; wheel torque
 
     cruise = demand(si["requirements_cruise_speed"], si["environment_grade"])
     grade = demand(si["requirements_grade_speed"], si["requirements_grade"])

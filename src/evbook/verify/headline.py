@@ -30,7 +30,7 @@ HEADLINE = (
                                         "gear_ratio_min", "gear_ratio_max", "top_speed", "max_grade_at_speed",
                                         "max_start_grade", "rated_motor_torque",
                                         r"(front|rear)_gear_ratio_(min|max)")),
-    ("continuous duty and towing", ("grade_motor_power", "grade_motor_torque",
+    ("continuous duty and towing", ("cruise_wheel_torque", "grade_wheel_power", "grade_wheel_torque",
                                     "zero_to_sixty_time_above_continuous_power", "towing_road_load",
                                     "towing_motor_power", "towing_battery_power", "towing_range")),
     ("acceleration targets", (r"acceleration_.+_(time|required_battery_power|required_torque_scale)",)),

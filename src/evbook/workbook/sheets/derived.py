@@ -15,7 +15,7 @@ import math
 
 from ...io.units import MPS_PER_MPH, W_PER_HP
 from ...model.equations import drag_formula
-from ...physics.derive import MOTOR_BLOCK_NAMES
+from ...physics.derive import MOTOR_BLOCK_NAMES, gear_inputs, ratio_name
 from ..layout import REQUIREMENTS, SHEET_REQ, SUPPLIER, cell
 from ..formula_meaning import constant
 
@@ -49,9 +49,7 @@ def write_derived(w, row: int) -> int:
         """The window of the ratio all driven axles share (``axle`` None) or of one axle's own ratio."""
         pre, whose = ("", "") if axle is None else (f"{axle}_", f"{axle} axle's ")
         text = dd[f"{pre}gear_ratio_window_text"]
-        # the ratio in use: the axle's own where given (for the shared ratio: the first axle's own), else the drivetrain's
-        own = next((f"{a}_motor_gear_ratio" for a in ((axle,) if axle else ("front", "rear"))
-                    if si.get(f"{a}_motor_gear_ratio") is not None), "drivetrain_gear_ratio")
+        own = ratio_name(si, axle)
         cand = (f"={own}", si[own])
         # the shared window does not exist when the axles have ratios of their own: n/a, not a FAIL
         status = '=IF(dynamic_results_stale,"STALE","n/a")' if text.startswith("n/a") else pass_fail
@@ -185,56 +183,66 @@ def block_heading(w, row, title):
     return row + 3
 
 
-def rating_sum(si, key, scale=""):
-    """Live sum of the motors' ``key`` ratings (``motor_continuous_power``, ...), or None when none is given."""
-    names = [f"{b}_{key}" for b in MOTOR_BLOCK_NAMES if si.get(f"{b}_{key}") is not None]
-    return None if not names else f"=({'+'.join(names)}){scale}"
+def wheel_rating(si, key):
+    """Live formula of the motors' ``continuous_power`` [kW] or ``continuous_torque`` [N*m] carried to the wheels
+    through each motor's gear, sum of eta_g P_S1 / 1000 or of eta_g G T_S1 (eq. 21), or None when no motor
+    gives it (:func:`evbook.physics.derive.motor_ratings` computes the same)."""
+    terms = []
+    for blk in MOTOR_BLOCK_NAMES:
+        if si.get(f"{blk}_{key}") is None:
+            continue
+        ratio, eff = gear_inputs(si, blk)
+        terms.append("*".join([f"{blk}_{key}", *([ratio] if key == "continuous_torque" else []), *([eff] if eff else [])]))
+    if not terms:
+        return None
+    return f"=({'+'.join(terms)})" + ("/1000" if key == "continuous_power" else "")
 
 
 def _continuous_block(w, row):
     """The motors' continuous (S1) and peak-duration ratings against the demands that last: the cruise at the
     maximum cruise speed and the climb of requirements.grade at requirements.grade_speed (eqs. 1-4, live), each
-    drive cycle's RMS torque (live, Cycles sheet), the 0-60 mph run's time above the continuous power (Python).
-    Written only when a motor gives a rating."""
+    drive cycle's RMS torque (live, Cycles sheet), at the wheels; the 0-60 mph run's time above the continuous
+    power (Python). Written only when a motor gives a rating."""
     duty = w.derived.duty
     if duty is None or not duty.ratings:
         return row
     b, ws, si, c = w.b, w.ws_req, w.si, REQUIREMENTS
     ratings = duty.ratings
-    row = block_heading(w, row, "Continuous duty: the motors' datasheet ratings (IEC 60034-1 S1 continuous; "
-                        "peak duration) against the demands that last")
+    row = block_heading(w, row, "Continuous duty at the wheels: the motors' datasheet ratings (IEC 60034-1 S1 "
+                        "continuous, through each motor's gear: eta_g P, eta_g G T) against the demands that last")
     measured = "vehicle_road_load_a" in si
     v_g, v_c = "requirements_grade_speed", "requirements_cruise_speed"
-    omega = f"({v_g}*drivetrain_gear_ratio/vehicle_wheel_radius)"
     cruise_t, grade_t = w.typed_target(v_c), w.typed_target("requirements_grade")
     # (vehicle requirement, its target, verdict stem, defined name of a new demand, label, (formula, cached),
-    #  unit, rating key, rating scale); each verdict is req_status_continuous_<stem>
+    #  unit, rating key); each verdict is req_status_continuous_<stem>
     demands = [
         ("Maximum cruise speed", cruise_t, "cruise_power", None,
-         "Motor power at the cruise speed (eq. 4: cruise_motor_power)", ("=cruise_motor_power", duty.cruise_power / 1000),
-         "kW", "continuous_power", "/1000"),
-        ("Maximum cruise speed", cruise_t, "cruise_torque", None,
-         "Motor torque at the cruise speed, P r / (V G) (rated_motor_torque)",
-         ("=rated_motor_torque", duty.cruise_torque), "N*m", "continuous_torque", ""),
-        ("Grade at requirements.grade_speed", grade_t, "grade_power", "grade_motor_power",
-         f"Motor power climbing the grade at {si[v_g] * 3.6:.0f} km/h (eqs. 1-4: (R_x + W sin(theta) + D_A) V)",
+         "Power at the cruise speed (eq. 4: P = F V, cruise_motor_power)",
+         ("=cruise_motor_power", duty.cruise_power / 1000), "kW", "continuous_power"),
+        ("Maximum cruise speed", cruise_t, "cruise_torque", "cruise_wheel_torque",
+         "Wheel torque at the cruise speed, F r", ("=cruise_road_load*vehicle_wheel_radius", duty.cruise_torque),
+         "N*m", "continuous_torque"),
+        ("Grade at requirements.grade_speed", grade_t, "grade_power", "grade_wheel_power",
+         f"Power climbing the grade at {si[v_g] * 3.6:.0f} km/h (eqs. 1-4: (R_x + W sin(theta) + D_A) V)",
          (f"=(rolling_resistance+total_weight*SIN(requirements_grade)+{drag_formula(v_g, measured)})*{v_g}/1000",
-          duty.grade_power / 1000), "kW", "continuous_power", "/1000"),
-        ("Grade at requirements.grade_speed", grade_t, "grade_torque", "grade_motor_torque",
-         "Motor torque climbing the grade, P / (G V / r)", (f"=grade_motor_power*1000/{omega}", duty.grade_torque),
-         "N*m", "continuous_torque", ""),
+          duty.grade_power / 1000), "kW", "continuous_power"),
+        ("Grade at requirements.grade_speed", grade_t, "grade_torque", "grade_wheel_torque",
+         "Wheel torque climbing the grade, F r = P r / V",
+         (f"=grade_wheel_power*1000/{v_g}*vehicle_wheel_radius", duty.grade_torque), "N*m", "continuous_torque"),
     ]
     if w.cycles is not None:
+        g = si["drivetrain_gear_ratio"]
         for r in w.cycles.rows:
             name = r.cycle.name
             demands.append((f"Drive cycle {name}", None, f"cycle_{name}_rms_torque", None,
-                            f"RMS motor torque over the cycle (Cycles sheet: cycle_{name}_rms_torque)",
-                            (f"=cycle_{name}_rms_torque", r.result.rms_torque), "N*m", "continuous_torque", ""))
-    for req, target, stem, define, label, (formula, value), unit, key, scale in demands:
-        rating = rating_sum(si, key, scale)
+                            f"RMS wheel torque over the cycle, G x the Cycles sheet's RMS motor torque",
+                            (f"=cycle_{name}_rms_torque*drivetrain_gear_ratio", r.result.rms_torque * g), "N*m",
+                            "continuous_torque"))
+    for req, target, stem, define, label, (formula, value), unit, key in demands:
+        rating = wheel_rating(si, key)
         if rating is None:
             continue
-        rvalue = ratings[key] / (1000 if scale else 1)
+        rvalue = ratings[f"continuous_wheel_{key.split('_')[1]}"] / (1000 if unit == "kW" else 1)
         ws.write_string(row, c.requirement, req, b.f_text)
         if target is not None:
             w.write_target(ws, row, c.target, target)
@@ -244,20 +252,23 @@ def _continuous_block(w, row):
         if define:
             b.define(define, SHEET_REQ, row, c.required, unit=unit)
         ws.write_string(row, c.unit, unit, b.f_text)
-        _verdict(w, row, f"continuous_{stem}", rating, rvalue, value, key.replace("_", " ") + " (datasheet)", unit)
+        _verdict(w, row, f"continuous_{stem}", rating, rvalue, value,
+                 f"the motors' {key.replace('_', ' ')} at the wheels (datasheet)", unit)
         row += 1
     if "peak_duration" in ratings and "continuous_power" in ratings:
         t = duty.time_above_continuous_power
         ws.write_string(row, c.requirement, "0-60 mph time", b.f_text)
         w.write_target(ws, row, c.target, w.typed_target("requirements_zero_to_sixty"))
-        ws.write_string(row, c.component, "Time of the 0-60 mph run above the continuous power (Python, from the "
-                        "trace)  [zero_to_sixty_time_above_continuous_power]", b.f_text)
+        ws.write_string(row, c.component, "Time of the 0-60 mph run with the motors' shaft power above their "
+                        "continuous power (Python, from the trace)  [zero_to_sixty_time_above_continuous_power]",
+                        b.f_text)
         ws.write_number(row, c.required, t, b.f_python)
         b.define("zero_to_sixty_time_above_continuous_power", SHEET_REQ, row, c.required, unit="s")
         ws.write_string(row, c.unit, "s", b.f_text)
-        _verdict(w, row, "continuous_zero_to_sixty_peak_time",
-                 rating_sum(si, "peak_duration").replace("+", ",").replace("=(", "=MIN("), ratings["peak_duration"],
-                 t, "peak duration (datasheet; the shortest of the motors')", "s", stale=True)
+        durations = [f"{blk}_peak_duration" for blk in MOTOR_BLOCK_NAMES if si.get(f"{blk}_peak_duration") is not None]
+        _verdict(w, row, "continuous_zero_to_sixty_peak_time", f"=MIN({','.join(durations)})",
+                 ratings["peak_duration"], t, "peak duration (datasheet; the shortest of the motors')", "s",
+                 stale=True)
         row += 1
     return row
 

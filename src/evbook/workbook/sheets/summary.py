@@ -12,6 +12,7 @@ when their inputs change).
 from __future__ import annotations
 
 from ...model.equations import NO_RANGE_WORDS
+from ...physics.derive import ratio_name
 from .. import numformat
 from ..layout import SHEET_SUMMARY
 from .pack import write_pack_summary
@@ -198,8 +199,7 @@ def _gear_window_row(w, row, axle):
                           f'"0.00")&" to "&TEXT({hi_n},"0.00"),"n/a")', f"{lo:.2f} to {hi:.2f}" if num else "n/a",
               b.f_formula_gen)
     ws.write_string(row, 2, "-", b.f_text)
-    own = next((f"{a}_motor_gear_ratio" for a in ((axle,) if axle else ("front", "rear"))
-                if si.get(f"{a}_motor_gear_ratio") is not None), "drivetrain_gear_ratio")
+    own = ratio_name(si, axle)
     b.formula(ws, row, 3, f"={own}", si[own], b.f_formula)
     ws.write_string(row, 4, "-", b.f_text)
     s_lo, s_hi = f"req_status_{lo_n}", f"req_status_{hi_n}"

@@ -14,7 +14,7 @@ import math
 from ...model.equations import rolling_formula, speed_part_formulas
 from ..layout import REQUIREMENTS, SHEET_REQ, cell
 from ...physics.derive import motor_ratings
-from .derived import block_heading, rating_sum
+from .derived import block_heading, wheel_rating
 
 T = "requirements_towing_"
 
@@ -38,14 +38,14 @@ def write_towing(w, row: int) -> int:
     row = block_heading(w, row, "Towing (beyond the paper): eqs. 1-4 and 11 with the trailer's mass and frontal area")
     speed = w.typed_target(f"{T}speed")
     grade = w.typed_target(f"{T}grade")
-    continuous = rating_sum(si, "continuous_power", "/1000")
-    cont_value = motor_ratings(si).get("continuous_power", 0.0) / 1000
+    continuous = wheel_rating(si, "continuous_power")
+    cont_value = motor_ratings(si).get("continuous_wheel_power", 0.0) / 1000
     rows = [
         ("Towing speed and grade", grade, "towing_road_load", "Road load with the trailer (eqs. 1-3)",
          "=" + force_formula(f"{T}grade", measured), r["towing_road_load"], "N", None, None),
         ("Towing speed and grade", speed, "towing_motor_power", "Motor power with the trailer (eq. 4: F V)",
          f"=towing_road_load*{T}speed/1000", r["towing_motor_power"], "kW",
-         (continuous, cont_value, "the motors' continuous power (datasheet)") if continuous else None,
+         (continuous, cont_value, "the motors' continuous power at the wheels (datasheet)") if continuous else None,
          None if continuous else "no continuous rating given (motor block: continuous_power)"),
         ("Towing speed and grade", speed, "towing_battery_power", "Battery power with the trailer (P / eta)",
          "=towing_motor_power/drivetrain_efficiency", r["towing_battery_power"], "kW",
