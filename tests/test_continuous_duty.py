@@ -177,3 +177,30 @@ def test_two_motors_on_gears_of_their_own_add_up_at_the_wheels(tmp_path):
     assert v["req_margin_continuous_grade_power"] == pytest.approx((power_cap - grade_p) / 1000, rel=1e-9)
     cruise_p, _ = _demand_by_hand(si, si["requirements_cruise_speed"], si["environment_grade"])
     assert v["req_status_continuous_cruise_power"] == ("PASS" if cruise_p <= power_cap else "FAIL")
+
+
+@pytest.mark.parametrize("rating, ok", [("continuous_torque: 351 N*m", False), ("continuous_torque: 350 N*m", True),
+                                        ("continuous_power: 140 kW", False), ("continuous_power: 128 kW", True)])
+def test_a_table_motors_rating_is_at_most_its_peak(tmp_path, rating, ok):
+    """The F-150's table: 350 N*m up to 3500 rpm (128.3 kW there: 350 x 3500 pi / 30 W). Where the torque falls
+    linearly between two rows, T omega peaks inside the segment, at omega* = (k omega_1 - T_1) / 2k with
+    k = dT/d omega: by hand over the table's segments, at most 130.85 kW (4500-6000 rpm, 272 -> 204 N*m), more
+    than any row gives. So 140 kW is refused and 128 kW taken."""
+    import math
+    rows = [(3500, 350), (4500, 272), (6000, 204), (8000, 153), (10000, 122), (12000, 95)]
+    best = 0.0
+    for (a, ta), (b, tb) in zip(rows, rows[1:]):
+        w1, w2 = a * math.pi / 30, b * math.pi / 30
+        k = (tb - ta) / (w2 - w1)
+        w = (k * w1 - ta) / (2 * k)
+        if w1 < w < w2:
+            best = max(best, (ta + k * (w - w1)) * w)
+    assert 130e3 < best < 140e3 and max(t * n * math.pi / 30 for n, t in rows) < best
+    key, value = rating.split(": ")
+    y = _rated(tmp_path, "table", **{key: value})
+    result = CliRunner().invoke(main, ["build", str(y), "-o", str(tmp_path / "t.xlsx")])
+    if ok:
+        assert result.exit_code == 0, result.output
+    else:
+        assert result.exit_code == 2 and f"motor.{key}: must not exceed" in result.output, result.output
+        assert len(result.output.strip().splitlines()) == 1

@@ -94,3 +94,17 @@ def test_towing_round_trips_and_is_all_keys_or_none(towing_book, tmp_path):
     result = CliRunner().invoke(main, ["build", str(y), "-o", str(tmp_path / "part.xlsx")])
     assert result.exit_code == 2 and "requirements.towing" in result.output, result.output
     assert len(result.output.strip().splitlines()) == 1 and "Traceback" not in result.output
+
+
+def test_a_towing_range_needs_the_range_model(tmp_path):
+    data = template_data()
+    data["requirements"]["towing"] = dict(TOWING)
+    for key in ("range", "range_speed", "average_grade"):
+        del data["requirements"][key]
+    del data["battery"]["specific_energy"]
+    data.pop("cycles", None)
+    data["requirements"].pop("range_cycle", None)
+    y = write_yaml(tmp_path / "dyn.yaml", data)
+    result = CliRunner().invoke(main, ["build", str(y), "-o", str(tmp_path / "dyn.xlsx")])
+    assert result.exit_code == 2 and "requirements.towing.range: needs the range model's inputs" in result.output
+    assert len(result.output.strip().splitlines()) == 1 and not (tmp_path / "dyn.xlsx").exists()

@@ -341,6 +341,10 @@ def from_data(data, lines=None, source=None, base_dir=None) -> Inputs:
                   "front wheels lift before the rear tyres slip and eq. 23 does not apply")
     _load_motors(data, inputs, lines, err)
     _check_range(data, inputs, err)
+    if "requirements_towing_range" in inputs.items and not inputs.has_range:
+        raise err(("requirements", "towing", "range"), "needs the range model's inputs (battery.specific_energy, "
+                  "requirements.range, requirements.range_speed, requirements.average_grade): the range with the "
+                  "trailer is eq. 11 with its road load")
     _load_studies(data.get("studies"), inputs, lines, err)
     inputs.cycles, inputs.cycle_specs, inputs.range_cycle = load_cycles(
         data.get("cycles"), data["requirements"].get("range_cycle"), err, base_dir)
@@ -366,9 +370,31 @@ def _any_motor(block, path, lines, err, inputs: Inputs, axle=False):
         motor = _load_motor(block, lines, err, path, axle=axle)
         options = motor_option_fields(path[0])
         items = [make_item(f, block[key]) for key, f in options.items() if block.get(key) is not None]
+        # a continuous rating is at most the peak: the table's largest torque and largest T omega
+        peak = {"continuous_torque": (float(max(motor.torque)), "the table's largest torque"),
+                "continuous_power": (_table_peak_power(motor.speed, motor.torque), "the table's largest T x speed")}
+        for it in items:
+            key = it.field.path[-1]
+            if key in peak and it.si > peak[key][0] * (1 + 1e-12):
+                raise err(it.field.path, f"must not exceed {peak[key][1]} ({peak[key][0]:.5g} "
+                                         f"{'N*m' if key.endswith('torque') else 'W'}): a continuous rating is at "
+                                         "most the peak")
     for it in items:
         inputs.items[it.name] = it
     return motor
+
+
+def _table_peak_power(speed, torque) -> float:
+    """Largest T omega [W] of a motor table, torque linear between rows: at a row, or inside a falling segment
+    where d(T omega)/d omega = 0, omega* = (k omega_1 - T_1) / (2 k) with k = dT/d omega < 0."""
+    best = float(max(t * w for w, t in zip(speed, torque)))
+    for (w1, t1), (w2, t2) in zip(zip(speed, torque), zip(speed[1:], torque[1:])):
+        k = (t2 - t1) / (w2 - w1) if w2 > w1 else 0.0
+        if k < 0:
+            w = (k * w1 - t1) / (2 * k)
+            if w1 < w < w2:
+                best = max(best, float((t1 + k * (w - w1)) * w))
+    return best
 
 
 def _motors_list(data, lines, err):

@@ -11,7 +11,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from .coastdown import road_load_terms
+from .coastdown import road_load_terms, steady_road_load
 from .energy import total_mass
 
 
@@ -44,15 +44,16 @@ class Towing:
 
 
 def road_load_with_trailer(si, speed, grade) -> float:
-    """F = k_roll (W + W_t) + b V + c (1 + dA / A) V^2 + (W + W_t) g sin(theta) [N] (eqs. 1-3 with the trailer).
+    """F = D_A + R_x + W_x at W + W_t (eqs. 1-3, :func:`evbook.physics.coastdown.steady_road_load`) + c (dA / A)
+    V^2, the trailer's share of the quadratic term (c of :func:`evbook.physics.coastdown.road_load_terms`) [N].
 
     ``si`` holds ``requirements_towing_trailer_mass`` [kg] and ``requirements_towing_frontal_area_increment``
-    [m^2] with the vehicle's inputs; (k_roll, b, c) are :func:`evbook.physics.coastdown.road_load_terms`.
+    [m^2] with the vehicle's inputs.
     """
-    k, b, c = road_load_terms(si)
+    _, _, c = road_load_terms(si)
     m = total_mass(si["vehicle_mass"], si["battery_mass"]) + si["requirements_towing_trailer_mass"]
-    c_t = c * (1.0 + si["requirements_towing_frontal_area_increment"] / si["vehicle_frontal_area"])
-    return k * m + b * speed + c_t * speed ** 2 + m * si["environment_gravity"] * math.sin(grade)
+    extra = c * si["requirements_towing_frontal_area_increment"] / si["vehicle_frontal_area"] * speed ** 2
+    return float(steady_road_load(si, speed, m, grade)) + extra
 
 
 def towing(si) -> Towing:
