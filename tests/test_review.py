@@ -198,3 +198,21 @@ def test_a_committed_snapshot_reviews_like_the_vehicle(base, heavier):
     assert [c.name for c in from_text.headline] == [c.name for c in computed.headline]
     assert [(t.key, t.old, t.new) for t in from_text.inputs] == [("battery_mass", "1000 lb", "1500 lb")]
     assert from_text.verdicts == computed.verdicts == []
+
+
+def test_a_verdict_that_stops_applying_is_no_regression(tmp_path):
+    """An AWD vehicle whose axles get reduction gears of their own: the shared ratio's window turns n/a
+    (neither met nor failed), which must not fail the default --fail-on regressions."""
+    import yaml
+
+    data = yaml.safe_load((ROOT / "templates" / "ioniq5_awd.yaml").read_text())
+    old = tmp_path / "old.yaml"
+    old.write_text(yaml.safe_dump(data, sort_keys=False))
+    data["front_motor"]["gear_ratio"], data["rear_motor"]["gear_ratio"] = 9.0, 11.0
+    new = tmp_path / "new.yaml"
+    new.write_text(yaml.safe_dump(data, sort_keys=False))
+    r = review(values_of(old), values_of(new))
+    turned = {v.name: (v.old, v.new) for v in r.verdicts}
+    assert turned["req_status_gear_ratio_min"] == ("PASS", "n/a")
+    assert not any(v.regression for v in r.verdicts if v.new == "n/a")
+    assert exit_code(r, ("regressions",)) == (1 if any(v.regression for v in r.verdicts) else 0)

@@ -139,3 +139,24 @@ def test_textconv_of_a_broken_file_is_one_line_exit_0(tmp_path):
 
 def test_parse_snapshot_round_trips(f150_snapshot):
     assert snapshot_text(parse_snapshot(f150_snapshot)) == f150_snapshot
+
+
+def test_snapshot_never_replaces_a_file_that_is_not_a_snapshot(tmp_path):
+    """-o onto a vehicle file or a workbook: one line, exit 2, the file untouched; onto a snapshot: replaced."""
+    from evbook.cli import main
+
+    vehicle = tmp_path / "v.yaml"
+    vehicle.write_text((ROOT / "templates" / "f150.yaml").read_text())
+    other = tmp_path / "other.yaml"
+    other.write_text("name: not a snapshot\n")
+    book = tmp_path / "book.xlsx"
+    book.write_bytes(b"PK\x03\x04 binary")
+    for target, before in ((other, other.read_bytes()), (book, book.read_bytes())):
+        r = CliRunner().invoke(main, ["snapshot", str(vehicle), "-o", str(target)])
+        assert r.exit_code == 2 and "not" in r.output and "snapshot" in r.output, r.output
+        assert len(r.output.strip().splitlines()) == 1 and "Traceback" not in r.output
+        assert target.read_bytes() == before
+    snap = tmp_path / "v.values.tsv"
+    snap.write_text("# evbook snapshot: an older one\nname\tkind\n")
+    r = CliRunner().invoke(main, ["snapshot", str(vehicle), "-o", str(snap)])
+    assert r.exit_code == 0 and snap.read_text().startswith("# evbook snapshot:") and "battery_mass" in snap.read_text()

@@ -199,6 +199,21 @@ def diff(old: Path, new: Path, rtol: float, fmt: str, max_rows: int | None, writ
     sys.exit(code)
 
 
+def _existing_snapshot(target: Path) -> str:
+    """The text of an existing snapshot file ``target`` (any version of evbook's: its first line says so); a
+    file that is not one, or not UTF-8 text, is an EvbookError naming it: ``snapshot -o`` never replaces it."""
+    from .verify.values import SNAPSHOT_HEADER
+
+    try:
+        text = target.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise EvbookError(f"{target}: exists and is not a snapshot ({exc.__class__.__name__}); "
+                          "give another -o or remove it") from None
+    if not text.startswith(SNAPSHOT_HEADER):
+        raise EvbookError(f"{target}: exists and is not an evbook snapshot; give another -o or remove it")
+    return text
+
+
 @main.command()
 @click.argument("sources", nargs=-1, required=True, type=click.Path(dir_okay=False, path_type=Path))
 @click.option("-o", "--output", type=click.Path(dir_okay=False, path_type=Path), default=None,
@@ -249,10 +264,11 @@ def snapshot(sources: tuple, output: Path | None, check_only: bool, rtol: float,
             if str(target) == "-":
                 click.echo(text, nl=False)
                 continue
-            old = target.read_text(encoding="utf-8") if target.is_file() else None
-            if old == text:
-                click.echo(f"{target}: up to date")
-                continue
+            if target.exists():
+                old = _existing_snapshot(target)      # replaces only a snapshot: any other file, one line, untouched
+                if old == text:
+                    click.echo(f"{target}: up to date")
+                    continue
             write_text_file(text, target, force=True, inputs=[("source", Path(source))])
             written += 1
             click.echo(f"wrote {target} ({text.count(chr(10)) - 5} names)")

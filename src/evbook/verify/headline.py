@@ -13,12 +13,15 @@ import re
 
 from ..model.equations import OUTPUTS
 
-__all__ = ["GOOD", "HEADLINE", "VERDICT_UNITS", "headline_group", "headline_rank"]
+__all__ = ["GOOD", "HEADLINE", "NOT_APPLICABLE", "VERDICT_UNITS", "headline_group", "headline_rank"]
 
 #: Units of the names that hold a verdict.
 VERDICT_UNITS = ("PASS/FAIL", "PASS/FAIL/STALE", "MET/MISSED/STALE")
 #: Verdicts that mean the requirement is met.
 GOOD = ("PASS", "MET")
+#: Verdicts that mean the requirement does not apply (e.g. the window of one shared gear ratio when the axles
+#: have ratios of their own): neither met nor failed, so turning to one is no regression.
+NOT_APPLICABLE = ("n/a",)
 
 #: The headline outputs, by group, in the order of the report: the README's output-name contract. Exact
 #: names, or patterns (``re.fullmatch``) for the names of acceleration targets and drive cycles.

@@ -27,7 +27,7 @@ import yaml
 from ..errors import EvbookError
 from .review import (REPO_FAIL_ON as DEFAULT_FAIL_ON, SCHEMA_VERSION, Review, Tolerances, _code, _Section, _sections, _summary,
                      bounded, render_text, review)
-from .values import default_snapshot_path, parse_snapshot, snapshot_differences, values_of
+from .values import default_snapshot_path, read_snapshot, snapshot_differences, values_of
 
 __all__ = ["RepoReview", "VehicleEntry", "review_repo", "vehicle_paths"]
 
@@ -250,7 +250,7 @@ def review_repo(root, base: str = "origin/main", tolerances: Tolerances | None =
             if snap.is_file():
                 entry.snapshot = str(snap.relative_to(root))
                 try:
-                    committed = parse_snapshot(snap.read_text(encoding="utf-8"), entry.snapshot)
+                    committed = read_snapshot(snap, entry.snapshot)
                     entry.snapshot_stale = snapshot_differences(committed, new[0])
                 except EvbookError as exc:
                     entry.snapshot_stale = [" ".join(str(exc).split())]

@@ -28,7 +28,7 @@ from pathlib import Path
 
 from ..errors import EvbookError
 from ..io.typed_inputs import TypedChange, differences, show
-from .headline import GOOD, HEADLINE, VERDICT_UNITS, headline_group, headline_rank
+from .headline import GOOD, HEADLINE, NOT_APPLICABLE, VERDICT_UNITS, headline_group, headline_rank
 from .values import NamedValue, Values
 
 __all__ = ["HEADLINE", "VERDICT_UNITS", "FAIL_ON", "DEFAULT_FAIL_ON", "DEFAULT_MAX_BYTES", "SCHEMA_VERSION",
@@ -195,11 +195,12 @@ class Verdict:
 
     @property
     def regression(self) -> bool:
-        """The verdict is no longer met: it turned FAIL, MISSED or STALE, or went away."""
-        return self.new not in GOOD and self.old != self.new
+        """The verdict is no longer met: it turned FAIL, MISSED or STALE, or went away (turning ``n/a``, the
+        requirement no longer applying, is none)."""
+        return self.new not in GOOD + NOT_APPLICABLE and self.old != self.new
 
     def rank(self) -> int:
-        if self.old in GOOD and self.new not in GOOD:
+        if self.old in GOOD and self.new not in GOOD + NOT_APPLICABLE:
             return 0 if self.new != "STALE" else 1
         if self.new == "STALE":
             return 1

@@ -46,7 +46,7 @@ from ..workbook.writer import render
 from . import engines, xleval
 from .check import _read_cells, _xleval_values
 
-__all__ = ["KINDS", "NamedValue", "Values", "SnapshotError", "values_of", "parse_snapshot", "snapshot_text",
+__all__ = ["KINDS", "NamedValue", "Values", "SnapshotError", "values_of", "parse_snapshot", "read_snapshot", "SNAPSHOT_HEADER", "snapshot_text",
            "check_snapshot", "textconv"]
 
 #: Kinds of a named value.
@@ -55,6 +55,8 @@ KINDS = ("input", "formula", "python")
 #: The columns of a snapshot line.
 COLUMNS = ("name", "kind", "value", "unit", "cell", "typed")
 
+#: How every snapshot file starts (what ``evbook snapshot -o`` looks for before it replaces a file).
+SNAPSHOT_HEADER = "# evbook snapshot:"
 _HEADER = ("# evbook snapshot: the results of this vehicle by defined name, recomputed (evbook snapshot).\n"
            "# Refresh it with: evbook snapshot VEHICLE.yaml -o THIS_FILE; check it with --check.\n"
            "# kind: input, formula (live) or python (Python-computed); numbers to 12 significant digits;\n"
@@ -213,11 +215,7 @@ def values_of(source, data: bytes | None = None) -> Values:
     path = Path(source)
     suffix = path.suffix.lower()
     if data is None and suffix in SNAPSHOT_SUFFIXES:
-        try:
-            text = path.read_text(encoding="utf-8")
-        except (OSError, UnicodeDecodeError) as exc:
-            raise SnapshotError(f"{path}: cannot read the snapshot ({exc})") from None
-        return parse_snapshot(text, str(source))
+        return read_snapshot(path, str(source))
     if data is None and suffix in YAML_SUFFIXES:
         data = _workbook_bytes(path)
     elif data is None and suffix != ".xlsx":
@@ -329,6 +327,17 @@ def _parse_value(text: str):
     if not math.isfinite(v):
         raise ValueError(f"not a finite number: {text!r}")
     return v, False, False
+
+
+def read_snapshot(path, label: str | None = None) -> Values:
+    """A snapshot file read and parsed (:func:`parse_snapshot`); a file that cannot be read, is not UTF-8 text
+    or is not a snapshot is one SnapshotError line naming it."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise SnapshotError(f"{label or path}: cannot read the snapshot ({exc})") from None
+    return parse_snapshot(text, label or str(path))
 
 
 def parse_snapshot(text: str, label: str = "snapshot") -> Values:
