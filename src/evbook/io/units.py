@@ -148,10 +148,14 @@ def _a(noun: str) -> str:
     return ("an " if noun[:1] in "aeiou" else "a ") + noun
 
 
+#: Names of a dimensionality shared by two dimensions of DIMENSIONS: a unit of energy (W*h, J) is a torque to pint.
+_SHARED = {"torque": "energy or torque"}
+
+
 def _describe(dimensionality) -> str:
     for name, (dim, _) in DIMENSIONS.items():
         if dim and registry().get_dimensionality(dim) == dimensionality:
-            return name.replace("_", " ")
+            return _SHARED.get(name, name.replace("_", " "))
     text = str(dimensionality)
     return "dimensionless number" if text == "dimensionless" else f"quantity of {text}"
 
