@@ -3,7 +3,8 @@
 :data:`HEADLINE` is the README's output-name contract, by group, in the order of ``evbook review``'s report
 (and of ``evbook check``'s examples of stale results): the steady-state outputs of the equation table
 (:data:`evbook.model.equations.OUTPUTS`), the 0-60 run, the derived component requirements (with the window of
-each axle's own gear ratio), the continuous-duty and towing demands, the acceleration targets and the
+each axle's own gear ratio), a pack's configuration, voltages, energy, mass and C-rates, the continuous-duty and
+towing demands, the acceleration targets and the
 drive-cycle results. A verdict is a name whose unit is one of :data:`VERDICT_UNITS`.
 """
 
@@ -33,6 +34,10 @@ HEADLINE = (
                                         "gear_ratio_min", "gear_ratio_max", "top_speed", "max_grade_at_speed",
                                         "max_start_grade", "rated_motor_torque",
                                         r"(front|rear)_gear_ratio_(min|max)")),
+    ("battery pack from cells", ("pack_derived_configuration", "pack_derived_series", "pack_derived_parallel",
+                                 "pack_voltage_full", "pack_voltage_empty", "pack_voltage_at_peak",
+                                 "pack_energy_usable", "pack_mass", "pack_peak_power", "pack_cruise_c_rate",
+                                 "pack_zero_to_sixty_c_rate", "pack_charge_dc_10_80_time")),
     ("continuous duty and towing", ("cruise_wheel_torque", "grade_wheel_power", "grade_wheel_torque",
                                     "zero_to_sixty_time_above_continuous_power", "towing_road_load",
                                     "towing_motor_power", "towing_battery_power", "towing_range")),
