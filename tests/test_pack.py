@@ -275,3 +275,20 @@ def test_a_drive_cycle_beyond_the_peak_rating_is_a_fail_on_the_sheet():
     # current exceeds the 800 A at which the pack gives its 161.28 kW
     assert power < 240 ** 2 / (4 * 0.048)
     assert v["pack_cycles_cell_current"] > 20 and v["pack_cycles_status"] == "FAIL"
+
+
+def test_the_summary_shows_the_packs_currents_not_the_papers_contradicting_them(template_books):
+    """With a pack, the Summary's battery-current rows are the Pack sheet's (the empty pack with sag, against the
+    cells' ratings) with the Pack sheet's verdicts: the Leaf-module F-150 fails its cruise current there (1.26 C
+    against a 1 C continuous rating), so the Summary must not show a PASS for it."""
+    from _xlsx import formulas_of, read_cells
+
+    book = template_books["f150-leaf-modules"]
+    cells = read_cells(book)
+    summary = cells["Summary"]
+    labels = {addr: v[0] for addr, v in summary.items() if addr != "_state" and addr.startswith("A")}
+    assert not any(str(t).startswith("Battery current at the cruise speed") for t in labels.values())
+    row = next(addr[1:] for addr, t in labels.items() if str(t).startswith("Cell current at the cruise speed"))
+    sheet, ref = formulas_of(book)[2]["pack_cruise_status"].split("!")
+    assert "pack_cruise_status" in summary[f"F{row}"][1]
+    assert summary[f"F{row}"][0] == cells[sheet.strip("'")][ref.replace("$", "")][0] == "FAIL"

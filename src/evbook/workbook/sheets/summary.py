@@ -115,6 +115,21 @@ def write_summary(w):
         rows.append(("Peak battery current in the 0-60 run", ("=peak_battery_current", run.peak_battery_current),
                      "A", ("=battery_max_power/battery_voltage", si["battery_max_power"] / si["battery_voltage"]),
                      "A", None, "0-60 mph time"))
+    pack = {name: pr.value for name, (_, pr) in getattr(w, "pack_rows", {}).items()}
+    if "pack_cruise_current" in pack:
+        # a pack from cells: its currents are the worst case (the empty pack, with sag) against the cells' ratings
+        # (Pack sheet); the paper's P / V at the nominal voltage against the peak would contradict them
+        rows = [row_ for row_ in rows if row_[0] not in ("Battery current at the cruise speed",
+                                                         "Peak battery current in the 0-60 run")]
+        rows.append(("Cell current at the cruise speed (empty pack, with sag: Pack sheet)",
+                     ("=pack_cruise_cell_current", pack["pack_cruise_cell_current"]), "A",
+                     ("=pack_cell_continuous_rating", pack["pack_cell_continuous_rating"]), "A", "pack_cruise_status",
+                     "maximum cruise speed, the cells' continuous rating"))
+        if "pack_zero_to_sixty_cell_current" in pack:
+            rows.append(("Cell current at the 0-60 peak power (empty pack: Pack sheet)",
+                         ("=pack_zero_to_sixty_cell_current", pack["pack_zero_to_sixty_cell_current"]), "A",
+                         ("=pack_cell_peak_rating", pack["pack_cell_peak_rating"]), "A", "pack_zero_to_sixty_status",
+                         "0-60 mph time, the cells' peak rating"))
     for label, (formula, value), unit, cand, cunit, status, setby in rows:
         ws.write_string(row, 0, label, b.f_text)
         b.formula(ws, row, 1, formula, value, b.f_output if isinstance(value, float) else b.f_formula_gen)
@@ -123,7 +138,7 @@ def write_summary(w):
             b.formula(ws, row, 3, cand[0], cand[1], b.f_formula)
             ws.write_string(row, 4, cunit, b.f_text)
         if status is not None:
-            cached = r[status] if status in r else r[status.removeprefix("req_")]
+            cached = pack[status] if status in pack else r[status] if status in r else r[status.removeprefix("req_")]
             b.formula(ws, row, 5, f"={status}", cached, b.f_check)
             b.colour_status(ws, row, 5)
         ws.write_string(row, 6, setby, b.f_name)
