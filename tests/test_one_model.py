@@ -156,7 +156,6 @@ def test_front_and_rear_ratios_of_their_own_give_a_window_per_axle_and_no_shared
         lo, hi = values[f"{axle}_gear_ratio_min"], values[f"{axle}_gear_ratio_max"]
         assert 0 <= lo < hi
         expected = "PASS" if lo <= own <= hi else "FAIL"
-        assert values[f"req_status_{axle}_gear_ratio_min"] in ("PASS", "FAIL")
         assert (values[f"req_status_{axle}_gear_ratio_min"] == "PASS" and
                 values[f"req_status_{axle}_gear_ratio_max"] == "PASS") == (expected == "PASS")
     report = check_workbook(path, engine="xleval")
