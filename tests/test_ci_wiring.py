@@ -298,3 +298,41 @@ def test_git_diff_of_a_workbook_shows_results_with_the_documented_textconv(origi
     assert [line for line in lines if line.startswith("+# evbook textconv: ")
             and "not an xlsx workbook" in line] != []            # the broken file: one line, and the diff goes on
     assert "Binary files" not in done.stdout
+
+
+def test_pre_commit_try_repo_runs_both_hooks(tmp_path_factory, evbook_env):
+    """The hooks as a team's repository runs them: ``pre-commit try-repo`` of this checkout (pre-commit installs
+    evbook into the hooks' own environment). A missing or stale snapshot makes evbook-snapshot fail and write it;
+    an up-to-date one passes; evbook-check passes a workbook as built and fails one edited without a rebuild
+    (the stale-snapshot case of the hook itself: test_snapshot_hook_rewrites_a_stale_snapshot_and_then_passes)."""
+    import openpyxl
+
+    repo = tmp_path_factory.mktemp("team")
+    git(repo, "init", "-q", "-b", "main")
+    (repo / "vehicles").mkdir()
+    shutil.copyfile(TEMPLATE, repo / "vehicles" / "f150.yaml")
+    run(["evbook", "build", "vehicles/f150.yaml", "-o", "vehicles/f150.xlsx"], repo, evbook_env)
+    git(repo, "add", ".")
+    git(repo, "commit", "-q", "-m", "F-150")
+    env = {**os.environ, "PRE_COMMIT_HOME": str(tmp_path_factory.mktemp("pre-commit-home"))}
+
+    def hooks():
+        """Both hooks of the checkout on the vehicle file and its workbook: (exit code, {hook name: Passed/Failed})."""
+        done = subprocess.run([sys.executable, "-m", "pre_commit", "try-repo", str(ROOT), "--files",
+                               "vehicles/f150.yaml", "vehicles/f150.xlsx"],
+                              cwd=repo, env=env, capture_output=True, text=True, timeout=900)
+        results = dict(re.findall(r"^(evbook \w+) .*?\.+(Passed|Failed)$", done.stdout, re.M))
+        return done.returncode, results, done.stdout + done.stderr
+
+    snap = repo / "vehicles" / "f150.values.tsv"
+    code, results, out = hooks()                       # no snapshot yet: written, and the hook fails
+    assert code == 1 and results == {"evbook snapshot": "Failed", "evbook check": "Passed"}, out
+    assert "battery_mass\tinput\t" + f"{1000 * LB:.12g}" in snap.read_text()
+    code, results, out = hooks()                       # up to date, workbook as built: both pass
+    assert code == 0 and results == {"evbook snapshot": "Passed", "evbook check": "Passed"}, out
+    book = repo / "vehicles" / "f150.xlsx"
+    wb = openpyxl.load_workbook(book)
+    wb["Inputs"]["C25"].value = 1500                     # battery.mass typed in, not rebuilt
+    wb.save(book)
+    code, results, out = hooks()
+    assert code == 1 and results == {"evbook snapshot": "Passed", "evbook check": "Failed"}, out
