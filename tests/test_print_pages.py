@@ -21,6 +21,7 @@ TEMPLATES = sorted((ROOT / "templates").glob("*.yaml"))
 #: magnifier, as the Trace sheet's long table does (docs/workbook.md, On paper). The Cycles sheet printed
 #: at 24 % while its scale was taken from its data columns, which are not printed.
 MIN_SCALE = 30
+assert MIN_SCALE == __import__("evbook.workbook.sheetlayout", fromlist=["x"]).MIN_PRINT_SCALE
 
 
 def _report(path):
@@ -35,14 +36,7 @@ def reports():
     return {p.stem: _report(p) for p in TEMPLATES}
 
 
-#: Known below the floor, stated in docs/workbook.md: strict, so the mark goes when the layout is fixed.
-BELOW_FLOOR = {"ioniq5_awd": "the Trace sheet of a motor per axle (each axle's torque, force, normal load, tyre "
-                             "limit and flag) prints at 25 %"}
-
-
-@pytest.mark.parametrize("template", [pytest.param(p.stem, marks=pytest.mark.xfail(reason=BELOW_FLOOR[p.stem],
-                                                                                    strict=True))
-                                      if p.stem in BELOW_FLOOR else p.stem for p in TEMPLATES])
+@pytest.mark.parametrize("template", [p.stem for p in TEMPLATES])
 def test_every_sheet_prints_at_a_readable_scale(reports, template):
     small = {s: r["scale"] for s, r in reports[template].items() if r["scale"] < MIN_SCALE}
     assert not small, f"{template}: {small}"

@@ -56,6 +56,9 @@ BLOCK_ROW_PT = 360.0
 #: larger one, where that saves a page: 11-pt cell text prints at 6 pt, as small as a printed table reads
 #: comfortably. (A sheet whose columns need a smaller scale to fit the width prints at that scale.)
 LEGIBLE_SCALE = 55
+#: The smallest print scale [%]: 11-pt text prints at 3.3 pt. A sheet wider than its page at this scale prints
+#: its columns across more than one page instead of shrinking further (the Trace sheet of a motor per axle).
+MIN_PRINT_SCALE = 30
 #: A4 [mm], margins [in] used by :func:`print_setup`.
 A4_MM = (297.0, 210.0)
 MARGIN_LR_IN, MARGIN_TB_IN, MARGIN_HF_IN = 0.4, 0.6, 0.25
@@ -434,7 +437,8 @@ def print_setup(ws: FitSheet, vehicle: str, header_rows: tuple[int, int] | None 
     # which they are not under "fit to pages")
     width_mm = sum(ws.col_mm(c) for c in range(last_c + 1))
     printable_w_mm = page_w_mm - 2 * MARGIN_LR_IN * 25.4
-    fit_scale = max(10, min(100, math.floor(100 * printable_w_mm / width_mm * 0.98)))
+    fit_scale = max(MIN_PRINT_SCALE, min(100, math.floor(100 * printable_w_mm / width_mm * 0.98)))
+    across = max(1, math.ceil(width_mm * fit_scale / 100 / (printable_w_mm * 0.98)))   # pages side by side
     blocks = list(ws.keep_together)
     for r, c, chart, opt in ws.chart_boxes:
         r1, _ = ws.chart_extent(r, c, chart, opt)
@@ -468,11 +472,11 @@ def print_setup(ws: FitSheet, vehicle: str, header_rows: tuple[int, int] | None 
     # the scale that fits the width, or smaller where that saves a page: up to 15 % smaller, and further
     # down to LEGIBLE_SCALE (a sheet printed larger than that, e.g. a long narrow list, folds onto fewer pages)
     scale, breaks = fit_scale, paginate(fit_scale)
-    for s in range(fit_scale - 1, max(9, min(int(fit_scale * 0.85), LEGIBLE_SCALE)) - 1, -1):
+    for s in range(fit_scale - 1, max(MIN_PRINT_SCALE, min(int(fit_scale * 0.85), LEGIBLE_SCALE)) - 1, -1):
         b = paginate(s)
         if len(b) < len(breaks):
             scale, breaks = s, b
     ws.set_print_scale(scale)
     if breaks:
         ws.set_h_pagebreaks(breaks)
-    return {"scale": scale, "breaks": breaks, "pages": len(breaks) + 1}
+    return {"scale": scale, "breaks": breaks, "pages": (len(breaks) + 1) * across}
