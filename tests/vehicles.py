@@ -48,23 +48,21 @@ VEHICLES = {
         drivetrain__gear_ratio=8.5, requirements__range="250 km", requirements__range_speed="90 km/h",
         requirements__cruise_speed="130 km/h", requirements__average_grade="0.5 %",
         environment__grade="2 %"),
+    # with a conversion motor's continuous ratings (in other units) and a trailer: the continuous-duty and towing
+    # blocks go through every engine cross-check and layout rule too
     "van_uphill": dict(
-        name="Delivery van, hilly route", vehicle__mass="2400 kg", vehicle__frontal_area="4.5 m^2",
+        name="Delivery van, hilly route, rated motor, towing", vehicle__mass="2400 kg", vehicle__frontal_area="4.5 m^2",
         battery__mass="600 kg", battery__specific_energy="0.6 MJ/kg", requirements__average_grade="1.5 deg",
         environment__grade="3 deg", requirements__range="150 km", requirements__range_speed="60 km/h",
-        requirements__cruise_speed="110 km/h"),
+        requirements__cruise_speed="110 km/h", motor__continuous_power="41 kW",
+        motor__continuous_torque="110 lbf*ft", motor__peak_duration="1 min",
+        requirements__towing={"trailer_mass": "1500 kg", "frontal_area_increment": "10 ft^2", "speed": "90 km/h",
+                              "grade": "2 deg", "range": "80 km"}),
     "infeasible_range": dict(name="=HYPERLINK(\"x\") F-150 with an impossible range",
                              requirements__range="3000 mi"),
     "downhill_trip": dict(name="Downhill trip", requirements__average_grade="-1 deg",
                           requirements__range="400 mi"),
-    # a conversion motor's continuous ratings and a trailer: the continuous-duty and towing blocks
-    "work_truck": dict(name="F-150 work truck: rated motor, towing", motor__continuous_power="41 kW",
-                       motor__continuous_torque="110 lbf*ft", motor__peak_duration="1 min",
-                       requirements__towing={"trailer_mass": "1500 kg", "frontal_area_increment": "10 ft^2",
-                                             "speed": "90 km/h", "grade": "2 deg", "range": "80 km"}),
 }
-
-
 
 
 def flat_motor(torque, efficiency=0.9, top_speed=2000.0):
