@@ -302,8 +302,8 @@ def test_git_diff_of_a_workbook_shows_results_with_the_documented_textconv(origi
 
 def test_pre_commit_try_repo_runs_both_hooks(tmp_path_factory, evbook_env):
     """The hooks as a team's repository runs them: ``pre-commit try-repo`` of this checkout (pre-commit installs
-    evbook into the hooks' own environment). A missing or stale snapshot makes evbook-snapshot fail and write it;
-    an up-to-date one passes; evbook-check passes a workbook as built and fails one edited without a rebuild
+    evbook into the hooks' own environment). A missing snapshot makes evbook-snapshot fail and write it, and then
+    it passes; evbook-check passes a workbook as built and fails one edited without a rebuild
     (the stale-snapshot case of the hook itself: test_snapshot_hook_rewrites_a_stale_snapshot_and_then_passes)."""
     import openpyxl
 
@@ -328,11 +328,9 @@ def test_pre_commit_try_repo_runs_both_hooks(tmp_path_factory, evbook_env):
     code, results, out = hooks()                       # no snapshot yet: written, and the hook fails
     assert code == 1 and results == {"evbook snapshot": "Failed", "evbook check": "Passed"}, out
     assert "battery_mass\tinput\t" + f"{1000 * LB:.12g}" in snap.read_text()
-    code, results, out = hooks()                       # up to date, workbook as built: both pass
-    assert code == 0 and results == {"evbook snapshot": "Passed", "evbook check": "Passed"}, out
     book = repo / "vehicles" / "f150.xlsx"
     wb = openpyxl.load_workbook(book)
     wb["Inputs"]["C25"].value = 1500                     # battery.mass typed in, not rebuilt
     wb.save(book)
-    code, results, out = hooks()
+    code, results, out = hooks()                       # the snapshot now up to date passes; the edited book fails
     assert code == 1 and results == {"evbook snapshot": "Passed", "evbook check": "Failed"}, out
