@@ -198,7 +198,7 @@ def test_snapshot_hook_rewrites_a_stale_snapshot_and_then_passes(origin, tmp_pat
     path = repo / "vehicles" / "f150.yaml"
     path.write_text(path.read_text().replace("  mass: 1000 lb", "  mass: 1500 lb"))
     done = run_hook("evbook-snapshot", repo, evbook_env)
-    assert done.returncode == 1 and f"wrote vehicles/f150.values.tsv" in done.stdout
+    assert done.returncode == 1 and "wrote vehicles/f150.values.tsv" in done.stdout
     assert "battery_mass\tinput\t" + f"{1500 * LB:.12g}" in snap.read_text()
     assert run_hook("evbook-snapshot", repo, evbook_env).returncode == 0
 

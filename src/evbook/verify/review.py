@@ -22,12 +22,11 @@ from __future__ import annotations
 
 import json
 import math
-import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..errors import EvbookError
-from ..io.typed_inputs import TypedChange, differences, show
+from ..io.typed_inputs import differences, show
 from .headline import GOOD, HEADLINE, NOT_APPLICABLE, VERDICT_UNITS, headline_group, headline_rank
 from .values import NamedValue, Values
 

@@ -235,7 +235,7 @@ def _continuous_block(w, row):
         for r in w.cycles.rows:
             name = r.cycle.name
             demands.append((f"Drive cycle {name}", None, f"cycle_{name}_rms_torque", None,
-                            f"RMS wheel torque over the cycle, G x the Cycles sheet's RMS motor torque",
+                            "RMS wheel torque over the cycle, G x the Cycles sheet's RMS motor torque",
                             (f"=cycle_{name}_rms_torque*drivetrain_gear_ratio", r.result.rms_torque * g), "N*m",
                             "continuous_torque"))
     for req, target, stem, define, label, (formula, value), unit, key in demands:
