@@ -92,12 +92,13 @@ def test_edit_an_input_and_recalculate_with_formulas(built_books, f150_model, tm
     name = key.replace("__", "_")
     sheet, si_cell = defined_names(path)[name]
     user_cell = "C" + si_cell.lstrip("ABCDEFGHIJKLMNOPQRSTUVWXYZ")
-    actual = f150_model.calculate({(sheet, user_cell): typed})
     # the Python model on the edited input file, an independent path to the same numbers
     edited = inputs_mod.load(write_yaml(tmp_path / "edited.yaml", variant(**{key: text})))
     results = steady_state(edited.si)
     expected = _expected_named(path, results, _result_names(results))
     assert len(expected) > 20
+    # the engine stops once those cells are computed (the whole workbook: test_formulas_engine_reproduces_...)
+    actual = f150_model.calculate({(sheet, user_cell): typed}, outputs=list(expected))
     _assert_agree(expected, actual, f"{key} -> {text}")
 
 
@@ -134,7 +135,8 @@ def test_output_names_follow_an_edit_to_infeasible(built_books, f150_model):
     dn = defined_names(path)
     sheet, si_cell = dn["requirements_range"]
     row = si_cell.lstrip("ABCDEFGHIJKLMNOPQRSTUVWXYZ")
-    actual = f150_model.calculate({(sheet, f"C{row}"): 3000.0})
+    actual = f150_model.calculate({(sheet, f"C{row}"): 3000.0}, outputs=[
+        dn[n] for n in ("range_required_battery_mass", "range_feasible", "checks_master")])
     assert actual[dn["range_required_battery_mass"]] == "infeasible: range exceeds the 2549 km bound"
     assert actual[dn["range_feasible"]] is False
     assert actual[dn["checks_master"]] is True

@@ -17,6 +17,7 @@ from evbook.model import cycles as model_cycles
 from evbook.physics import cycles as cy
 from evbook.physics.trace_following import trace_following
 from _xlsx import named_values
+from evbook.verify.cells import formula_cells
 from evbook.verify.engines import FormulasModel, cached_values, defined_names
 from evbook.workbook.build import build_workbook
 from vehicles import ROOT, variant, write_yaml
@@ -120,7 +121,8 @@ def _input_cell(path, name):
 def test_formulas_engine_agrees_and_an_edited_coefficient_moves_the_cycle_results(measured_book):
     y, x = measured_book
     cached = cached_values(x)
-    model = FormulasModel(x)                     # compiled once; calculate() leaves the model as loaded
+    # compiled once, the Cycles sheet and its precedents only; calculate() leaves the model as loaded
+    model = FormulasModel(x, outputs=[c for c in formula_cells(x) if c[0] == "Cycles"])
     got = model.calculate()
     cells = [k for k in got if k[0] == "Cycles"]
     assert len(cells) > 30

@@ -102,9 +102,9 @@ def test_formulas_engine_recomputes_the_cycles_sheet(built_books, f150_engine):
     formulas model."""
     x = built_books["f150"][1]
     cached = cached_values(x)
-    got = f150_engine.calculate()
-    cells = [c for c in got if c[0] == "Cycles"]
+    cells = [c for c in f150_engine.computed if c[0] == "Cycles"]
     assert len(cells) > 100
+    got = f150_engine.calculate(outputs=cells)         # stops once the Cycles sheet's cells are computed
     for c in cells:
         if isinstance(cached[c], float):
             assert got[c] == pytest.approx(cached[c], rel=1e-9, abs=1e-12), c

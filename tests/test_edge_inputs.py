@@ -71,7 +71,8 @@ def test_formulas_engine_no_error_cell_and_master_false(book, formulas_model, ca
 
 def test_descending_trip_reads_in_words_not_negative_numbers(book, formulas_model):
     path, value_cell, named, _ = book
-    res = formulas_model.calculate({value_cell("requirements_average_grade"): -5.0})
+    res = formulas_model.calculate({value_cell("requirements_average_grade"): -5.0}, outputs=[named(n) for n in (
+        "range_max_distance", "range_required_specific_energy", "req_status_max_distance", "req_status_battery_mass")])
     dist = res[named("range_max_distance")]
     dse = res[named("range_required_specific_energy")]
     assert isinstance(dist, str) and "unlimited" in dist and "descends" in dist

@@ -255,6 +255,30 @@ def test_formulas_input_override(book):
     assert recalculate_formulas(book, inputs={("Inputs", "C3"): 3500.0}) == heavy
 
 
+def test_formulas_outputs_compile_and_compute_only_their_precedents(book):
+    """A model of a few cells holds those and the formula cells they depend on, with the values of the whole
+    workbook's model (EXPECTED, by hand); an input none of them reads, or a cell the model lacks, is an error."""
+    model = engines.FormulasModel(book, outputs=[(ROAD, "B1"), ("Calc", "$B$5")])
+    # Road Load!B1 = Calc!B3*Cd+Area, Calc!B3 = B1/1000, Calc!B1 = Mass*9.81; B5 reads Mass only
+    assert set(model.computed) == {(ROAD, "B1"), ("Calc", "B3"), ("Calc", "B1"), ("Calc", "B5")}
+    got = model.calculate()
+    assert set(got) == set(model.computed)
+    assert compare({c: EXPECTED[c] for c in got}, got) == []
+    heavy = model.calculate({("Inputs", "C3"): 3500.0})
+    assert heavy[("Calc", "B5")] == "heavy" and heavy[("Calc", "B1")] == pytest.approx(3500.0 * 9.81)
+    # Bound (Inputs!C5) is read by Calc!B6 only, not compiled here: typing it changes none of these cells
+    assert model.calculate({("Inputs", "C5"): 1.0}) == got
+    with pytest.raises(KeyError, match="Calc!B6"):
+        model.calculate(outputs=[("Calc", "B6")])
+    with pytest.raises(KeyError, match="Calc!A1"):
+        engines.FormulasModel(book, outputs=[("Calc", "A1")])      # not a formula cell
+    # outputs of calculate: the whole model stops once they are computed, with the same values
+    full = engines.FormulasModel(book)
+    part = full.calculate({("Inputs", "C4"): 0.5}, outputs=[("Calc", "B2")])
+    assert part[("Calc", "B2")] == pytest.approx(0.5 * INPUTS["area"])
+    assert ("Calc", "B6") not in part
+
+
 def test_formulas_input_that_nothing_uses_is_an_error(book):
     with pytest.raises(KeyError, match="Inputs!Z99"):
         recalculate_formulas(book, inputs={("Inputs", "Z99"): 1.0})

@@ -268,14 +268,15 @@ def test_a_target_not_reached_reads_so_in_both_models(changes, words, tmp_path):
 def test_the_formulas_engine_gives_the_traction_limited_start_too(tmp_path):
     """The closed form of the traction-limited start (see above), recomputed by the formulas package from the
     written file: the same live time as xleval and within dV^2 m / 8P of the closed form."""
-    from evbook.verify.engines import defined_names, recalculate_formulas
+    from evbook.verify.engines import FormulasModel, defined_names
     from evbook.workbook.build import build_workbook
 
     data = variant(**BARE, motor=_datasheet("1000 N*m", "800 kW"), battery__max_power="100 kW")
     book = tmp_path / "v.xlsx"
     build_workbook(write_yaml(tmp_path / "v.yaml", data), book)
-    values = recalculate_formulas(book)
     names = defined_names(book)
+    # the two results and their precedents (the LiveRun sheet); the whole workbook: tests/test_crosscheck.py
+    values = FormulasModel(book, outputs=[names[n] for n in ("zero_to_sixty_live", "live_run_agrees")]).calculate()
     got = {n: values[names[n]] for n in ("zero_to_sixty_live", "live_run_agrees")}
     inputs, _, cells = _book(tmp_path, data, "again")
     si = inputs.si

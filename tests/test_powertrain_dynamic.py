@@ -226,13 +226,14 @@ def test_staleness_flag_follows_a_battery_mass_edit(books, name):
     dn = defined_names(path)
     sheet, ref = dn["battery_mass"]
     row = int(ref.lstrip("ABCDEFGHIJKLMNOPQRSTUVWXYZ$").replace("$", ""))
-    model = FormulasModel(path)
+    model = FormulasModel(path, outputs=[dn["dynamic_results_stale"]])      # the flag and its precedents only
     assert model.calculate({})[dn["dynamic_results_stale"]] is False
     assert model.calculate({(sheet, f"C{row}"): 600.0})[dn["dynamic_results_stale"]] is True
-    # the range (not an input of the run) leaves it current
+    # the range (not an input of the run) leaves it current: the flag does not depend on its cell at all
     sheet_r, ref_r = dn["requirements_range"]
     row_r = int(ref_r.replace("$", "").lstrip("ABCDEFGHIJKLMNOPQRSTUVWXYZ"))
-    assert model.calculate({(sheet_r, f"C{row_r}"): 300.0})[dn["dynamic_results_stale"]] is False
+    with pytest.raises(KeyError, match="depends on that cell"):
+        model.calculate({(sheet_r, f"C{row_r}"): 300.0})
 
 
 def test_check_rebuild_export_diff_round_trip_the_awd_workbook(books, tmp_path):

@@ -284,7 +284,9 @@ def test_workbook_shows_the_split_as_live_formulas(tmp_path):
     # edit the battery mass as an engineer would: only the rolling part moves
     sheet, cell = dn["battery_mass"]
     row = cell.replace("$", "").lstrip("ABCDEFGHIJKLMNOPQRSTUVWXYZ")
-    model = FormulasModel(book)                  # compiled once; calculate() leaves the model as loaded
+    # compiled once, the two results and their precedents only; calculate() leaves the model as loaded
+    model = FormulasModel(book, outputs=[(dn[n][0], dn[n][1].replace("$", ""))
+                                         for n in ("cruise_drag_force", "rolling_resistance")])
     base = model.calculate()
     edited = model.calculate({(sheet, f"C{row}"): 1600.0})      # lb, as typed
     at = lambda vals, n: vals[(dn[n][0], dn[n][1].replace("$", ""))]  # noqa: E731

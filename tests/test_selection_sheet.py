@@ -141,10 +141,12 @@ def test_the_f150_sheet_live_formulas_equal_python_and_json_through_xleval(f150_
 
 
 def test_the_f150_sheet_live_formulas_through_the_formulas_engine(f150_book):
-    from evbook.verify.engines import recalculate_formulas
+    from evbook.verify.cells import formula_cells
+    from evbook.verify.engines import FormulasModel
 
     path, data = f150_book
-    got = recalculate_formulas(path)
+    # the Selection sheet's formulas and their precedents (the rest of the workbook: tests/test_crosscheck.py)
+    got = FormulasModel(path, outputs=[c for c in formula_cells(path) if c[0] == "Selection"]).calculate()
     assert check_live(path, got, data["candidates"][:10]) == 9 * min(10, data["passing"])
 
 

@@ -39,6 +39,11 @@ class FormulasModel:
         name and folder do not matter. External links are not followed.
     circular : bool, default False
         Allow circular references (iterative solution by ``formulas``).
+    outputs : iterable of (sheet, "A1"), optional
+        Load only these formula cells and what they refer to, recursively (the ``formulas`` package's own
+        on-demand load, :meth:`formulas.ExcelModel.complete`): :meth:`calculate` then returns those cells and
+        the formula cells they depend on. Compiling a formula is the slow part (about 5 ms each), so a test
+        that reads a few results compiles their precedents only. Default: every formula cell.
 
     Raises
     ------
@@ -48,7 +53,7 @@ class FormulasModel:
         (for one, ``1E6``: ``formulas`` needs ``1E+6``).
     """
 
-    def __init__(self, path, circular=False):
+    def __init__(self, path, circular=False, outputs=None):
         os.environ.setdefault("TQDM_DISABLE", "1")   # formulas draws a tqdm progress bar on stderr
         import logging
 
@@ -73,16 +78,30 @@ class FormulasModel:
                 f"sheets whose name contains an apostrophe: {bad}"
             )
         self._sheet_of = {s.upper(): s for s in self.sheets}
+        wanted = list(self.formula_cells) if outputs is None else [(s, a.replace("$", "").upper())
+                                                                   for s, a in outputs]
+        unknown = [f"{s}!{a}" for s, a in wanted if (s, a) not in self.formula_cells]
+        if unknown:
+            raise KeyError(f"outputs {', '.join(unknown[:5])}: no formula cell of {self.path}")
         with tempfile.TemporaryDirectory(prefix="evbook-formulas-") as tmp:
             copy = Path(tmp) / _FORMULAS_BOOK
             shutil.copyfile(self.path, copy)
             try:
-                self._xl = formulas.ExcelModel().loads(str(copy)).finish(circular=circular)
+                # the formula cells and, recursively, the cells they refer to: the cells no formula reads (the
+                # Python results, the labels) are never compiled, as in formulas' own load of missing cells
+                xl = formulas.ExcelModel()
+                xl.add_book(str(copy))
+                _complete(xl, {self.key(s, a) for s, a in wanted})
+                self._xl = xl.finish(complete=False, circular=circular)
             except FormulaError as exc:
                 raise UnsupportedWorkbook(self._explain(exc)) from exc
         self._nodes = {
             k for k in self._xl.dsp.data_nodes if isinstance(k, str)
         }
+        self._all = outputs is None
+        #: the formula cells this model computes (every one, unless ``outputs`` chose some)
+        self.computed = [c for c in self.formula_cells if self.key(*c) in self._nodes] if outputs is not None \
+            else list(self.formula_cells)
 
     def _explain(self, exc) -> str:
         text = exc.args[1] if len(exc.args) > 1 else str(exc)
@@ -108,14 +127,17 @@ class FormulasModel:
         """
         return f"'[{_FORMULAS_BOOK}]{sheet.upper()}'!{addr.replace('$', '').upper()}"
 
-    def calculate(self, inputs: Mapping[Cell, Any] | None = None) -> dict[Cell, Any]:
-        """Evaluate every formula.
+    def calculate(self, inputs: Mapping[Cell, Any] | None = None, outputs=None) -> dict[Cell, Any]:
+        """Evaluate every formula (of :attr:`computed`).
 
         Parameters
         ----------
         inputs : mapping, optional
             ``{(sheet, "C7"): value}`` replacing the values of those cells.
             A formula cell can be overridden too (its formula is then skipped).
+        outputs : iterable of (sheet, "A1"), optional
+            Stop once these formula cells are computed (the result holds them and whatever else was computed on
+            the way): a third of the time of a whole F-150 workbook for a few steady-state results.
 
         Returns
         -------
@@ -137,10 +159,18 @@ class FormulasModel:
             k = self.key(sheet, addr)
             if k not in self._nodes:
                 raise KeyError(
-                    f"input {sheet}!{addr}: no formula of {self.path} depends on that cell"
+                    f"input {sheet}!{addr}: no formula of {self.path}"
+                    f"{'' if self._all else ' that this model computes'} depends on that cell"
                 )
             given[k] = value
-        sol = self._xl.calculate(inputs=given) if given else self._xl.calculate()
+        wanted = None
+        if outputs is not None:
+            cells = [(s, a.replace("$", "").upper()) for s, a in outputs]
+            missing = [f"{s}!{a}" for s, a in cells if self.key(s, a) not in self._nodes]
+            if missing:
+                raise KeyError(f"outputs {', '.join(missing[:5])}: not a cell this model computes")
+            wanted = [self.key(s, a) for s, a in cells]
+        sol = self._xl.calculate(inputs=given or None, outputs=wanted)
         return self._collect(sol)
 
     def _collect(self, sol) -> dict[Cell, Any]:
@@ -169,7 +199,7 @@ class FormulasModel:
             else:
                 blocks.append((sheet, r1, r2, c1, c2, arr))
         out = {}
-        for cell in self.formula_cells:
+        for cell in self.computed:
             if cell in single:
                 out[cell] = plain(single[cell])
                 continue
@@ -183,6 +213,18 @@ class FormulasModel:
                         out[cell] = plain(arr[i, j])
                         break
         return out
+
+
+def _complete(xl, stack: set) -> None:
+    """Load the cells ``stack`` names into the ``formulas`` model ``xl`` and, recursively, every cell they refer
+    to, also through a defined name: ``ExcelModel.complete`` counts the names as loaded (they are, as
+    references) and so does not load the cells they cover; here those cells are loaded in further rounds."""
+    loaded: set = set()
+    while stack:
+        xl.complete(sorted(stack))
+        loaded |= stack
+        used = {i for c in list(xl.cells.values()) for i in (c.inputs or ()) if i in xl.references}
+        stack = {i for r in used for i in (xl.cells[r].inputs or ())} - loaded - set(xl.cells)
 
 
 def recalculate_formulas(path, inputs=None, circular=False) -> dict[Cell, Any]:
