@@ -301,3 +301,26 @@ def test_a_catalogue_without_inverters_rejects_its_bare_motors_for_pairing(hand)
     assert len(results) == 3 * 2 * 2
     assert {codes(r)[0] for x, r in results if x.motor.id != "du"} == {"pairing"}
     assert all("needs an inverter" in r[0].message for x, r in results if x.motor.id != "du")
+
+
+def test_a_reason_written_when_read_is_the_reason_written_at_once():
+    """A sentence given as a function is written once, on first read, and the Reason then equals, hashes and
+    pickles as the one given the sentence itself."""
+    import pickle
+
+    from evbook.model.compatibility import Reason
+
+    calls = []
+
+    def write():
+        calls.append(1)
+        return "the pack full, 96 x 4.2 V = 403.2 V, is above the inverter X's maximum 400 V"
+
+    lazy = Reason("full-over-inverter", write)
+    assert calls == []
+    eager = Reason("full-over-inverter", write())
+    assert lazy == eager and hash(lazy) == hash(eager) and lazy.message == eager.message
+    assert len(calls) == 2                  # eager's call above, then lazy's first read only
+    assert lazy.message.startswith("the pack full") and len(calls) == 2
+    again = pickle.loads(pickle.dumps(Reason("pairing", lambda: "needs an inverter")))
+    assert again == Reason("pairing", "needs an inverter") and again != Reason("mass", "needs an inverter")

@@ -62,12 +62,35 @@ CODES = {
 }
 
 
-@dataclass(frozen=True)
 class Reason:
-    """Why a combination is rejected: ``code`` (a key of :data:`CODES`) and one sentence with numbers and units."""
+    """Why a combination is rejected: ``code`` (a key of :data:`CODES`) and one sentence with numbers and units,
+    :attr:`message`. The sentence may be given as a function that writes it: it is written when first read (a
+    selection counts the codes of some 240,000 combinations of the F-150 and reads none of their sentences;
+    writing them all took a third of its time). Equal, hashed and pickled as ``(code, message)``."""
 
-    code: str
-    message: str
+    __slots__ = ("code", "_message")
+
+    def __init__(self, code: str, message):
+        self.code = code
+        self._message = message
+
+    @property
+    def message(self) -> str:
+        if callable(self._message):
+            self._message = self._message()
+        return self._message
+
+    def __eq__(self, other):
+        return isinstance(other, Reason) and (self.code, self.message) == (other.code, other.message)
+
+    def __hash__(self):
+        return hash((self.code, self.message))
+
+    def __repr__(self):
+        return f"Reason(code={self.code!r}, message={self.message!r})"
+
+    def __reduce__(self):
+        return Reason, (self.code, self.message)
 
 
 @dataclass(frozen=True)
@@ -149,15 +172,16 @@ def pairing_reasons(motor: Motor, inverter: Inverter | None) -> list[Reason]:
     if motor.integrated:
         if inverter is None:
             return []
-        return [Reason(PAIRING, f"the {_kind(motor)} {motor.id} has its inverter integrated; "
-                                f"it takes no inverter {inverter.id}")]
+        return [Reason(PAIRING, lambda: f"the {_kind(motor)} {motor.id} has its inverter integrated; "
+                                        f"it takes no inverter {inverter.id}")]
     if inverter is None:
-        return [Reason(PAIRING, f"the {_kind(motor)} {motor.id} needs an inverter (its inverter: "
-                                f"{_ids(motor.inverter)})")]
+        return [Reason(PAIRING, lambda: f"the {_kind(motor)} {motor.id} needs an inverter (its inverter: "
+                                        f"{_ids(motor.inverter)})")]
     if inverter.drives == "any" or inverter.id in motor.inverter or motor.id in inverter.drives:
         return []
-    return [Reason(PAIRING, f"the inverter {inverter.id} is not known to drive the {_kind(motor)} {motor.id} (the "
-                            f"motor runs with: {_ids(motor.inverter)}; the inverter drives: {_ids(inverter.drives)})")]
+    return [Reason(PAIRING, lambda: f"the inverter {inverter.id} is not known to drive the {_kind(motor)} {motor.id} "
+                                    f"(the motor runs with: {_ids(motor.inverter)}; the inverter drives: "
+                                    f"{_ids(inverter.drives)})")]
 
 
 def _windows(motor: Motor, inverter: Inverter | None):
@@ -178,42 +202,51 @@ def full_voltage_reasons(pack: Pack, motor: Motor, inverter: Inverter | None) ->
     for role, part, _, v_max in _windows(motor, inverter):
         if v_max is not None and pack.full_voltage > v_max:
             code = FULL_OVER_INVERTER if role == "inverter" else FULL_OVER_MOTOR
-            out.append(Reason(code, f"the pack full, {pack.series} x {num(pack.module.max_voltage)} V = "
-                                    f"{num(pack.full_voltage)} V, is above the {_kind(part)} "
-                                    f"{part.id}'s maximum {num(v_max)} V"))
+            out.append(Reason(code, lambda part=part, v_max=v_max: (
+                f"the pack full, {pack.series} x {num(pack.module.max_voltage)} V = {num(pack.full_voltage)} V, "
+                f"is above the {_kind(part)} {part.id}'s maximum {num(v_max)} V")))
     return out
 
 
-def empty_voltage_reasons(pack: Pack, motor: Motor, inverter: Inverter | None) -> list[Reason]:
+def empty_voltage_reasons(pack: Pack, motor: Motor, inverter: Inverter | None, load: Load | None = None
+                          ) -> list[Reason]:
     """The pack when empty under the motor's peak load, ``U = S V_min - I R`` [V] (:func:`peak_load`), at least
     the inverter's and the motor's minimum: below it the inverter cuts or limits power (the Nissan Leaf's
     "Voltage Low (<240V)") and a motor cannot reach its rated speed at full torque (back-EMF). Where the empty
     pack cannot deliver the power at all (``P_e > V_empty^2 / 4R``, the matched-load maximum of a Thevenin
-    source) that is ``pack-power`` and the open-circuit ``V_empty`` is checked instead."""
-    load = peak_load(motor, pack)
+    source) that is ``pack-power`` and the open-circuit ``V_empty`` is checked instead. ``load``: the motor's
+    :func:`peak_load` on ``pack``, if already computed."""
+    load = load or peak_load(motor, pack)
     out = []
     if not math.isfinite(load.current):
         p_max = pack.empty_voltage ** 2 / (4.0 * pack.resistance)
-        out.append(Reason(PACK_POWER, f"the pack empty cannot deliver the motor's {num(load.power / 1e3)} kW at the "
-                                      f"battery: at most {num(pack.empty_voltage)} V^2 / (4 x "
-                                      f"{num(pack.resistance)} ohm) = {num(p_max / 1e3)} kW"))
-        voltage, how = pack.empty_voltage, f"{pack.series} x {num(pack.module.min_voltage)} V (open circuit)"
+        out.append(Reason(PACK_POWER, lambda: f"the pack empty cannot deliver the motor's {num(load.power / 1e3)} kW "
+                                              f"at the battery: at most {num(pack.empty_voltage)} V^2 / (4 x "
+                                              f"{num(pack.resistance)} ohm) = {num(p_max / 1e3)} kW"))
+        voltage = pack.empty_voltage
+
+        def how():
+            return f"{pack.series} x {num(pack.module.min_voltage)} V (open circuit)"
     elif pack.resistance > 0:
         voltage = load.voltage
-        how = (f"{pack.series} x {num(pack.module.min_voltage)} V - {num(load.current)} A x "
-               f"{num(pack.resistance)} ohm")
+
+        def how():
+            return f"{pack.series} x {num(pack.module.min_voltage)} V - {num(load.current)} A x {num(pack.resistance)} ohm"
     else:
-        voltage, how = load.voltage, f"{pack.series} x {num(pack.module.min_voltage)} V (no resistance given)"
+        voltage = load.voltage
+
+        def how():
+            return f"{pack.series} x {num(pack.module.min_voltage)} V (no resistance given)"
     for role, part, v_min, _ in _windows(motor, inverter):
         if v_min is not None and voltage < v_min:
             code = EMPTY_UNDER_INVERTER if role == "inverter" else EMPTY_UNDER_MOTOR
-            out.append(Reason(code, f"the pack empty at the motor's {num(load.power / 1e3)} kW peak, {how} = "
-                                    f"{num(voltage)} V, is below the {_kind(part)} {part.id}'s "
-                                    f"minimum {num(v_min)} V"))
+            out.append(Reason(code, lambda part=part, v_min=v_min: (
+                f"the pack empty at the motor's {num(load.power / 1e3)} kW peak, {how()} = {num(voltage)} V, "
+                f"is below the {_kind(part)} {part.id}'s minimum {num(v_min)} V")))
     return out
 
 
-def current_reasons(pack: Pack, motor: Motor, inverter: Inverter | None) -> list[Reason]:
+def current_reasons(pack: Pack, motor: Motor, inverter: Inverter | None, load: Load | None = None) -> list[Reason]:
     """Currents against the inverter's ratings, where both sides give the data:
 
     * battery (DC) current: the motor's peak power from the empty, sagging pack, ``I = P_e / U``
@@ -221,21 +254,24 @@ def current_reasons(pack: Pack, motor: Motor, inverter: Inverter | None) -> list
       capacitor ripple ratings);
     * phase current: the current the motor's peak torque takes (the motor's ``phase_current_peak``; torque is
       proportional to current below saturation) at most the inverter's ``phase_current_peak``.
+
+    ``load``: the motor's :func:`peak_load` on ``pack``, if already computed.
     """
     if inverter is None:
         return []
     out = []
-    load = peak_load(motor, pack)
+    load = load or peak_load(motor, pack)
     i_max = inverter.battery_current_peak
     if i_max is not None and math.isfinite(load.current) and load.current > i_max:
-        out.append(Reason(BATTERY_CURRENT, f"the motor's {num(load.power / 1e3)} kW from the pack empty at "
-                                           f"{num(load.voltage)} V draws {num(load.current)} A, above the inverter "
-                                           f"{inverter.id}'s battery current {num(i_max)} A"))
+        out.append(Reason(BATTERY_CURRENT, lambda: f"the motor's {num(load.power / 1e3)} kW from the pack empty at "
+                                                   f"{num(load.voltage)} V draws {num(load.current)} A, above the "
+                                                   f"inverter {inverter.id}'s battery current {num(i_max)} A"))
     if motor.phase_current_peak is not None and inverter.phase_current_peak is not None \
             and motor.phase_current_peak > inverter.phase_current_peak:
-        out.append(Reason(PHASE_CURRENT, f"the {_kind(motor)} {motor.id} takes {num(motor.phase_current_peak)} A "
-                                         f"for its peak torque {num(motor.peak_torque)} N*m, above the inverter "
-                                         f"{inverter.id}'s phase current {num(inverter.phase_current_peak)} A"))
+        out.append(Reason(PHASE_CURRENT, lambda: f"the {_kind(motor)} {motor.id} takes "
+                                                 f"{num(motor.phase_current_peak)} A for its peak torque "
+                                                 f"{num(motor.peak_torque)} N*m, above the inverter {inverter.id}'s "
+                                                 f"phase current {num(inverter.phase_current_peak)} A"))
     return out
 
 
@@ -298,24 +334,28 @@ def mass_reasons(pack: Pack, combination: Combination, limits: AxleLimits | None
     if limits is None:
         return []
     mass, front, rear = laden_loads(pack, combination, limits)
-    over = [f"{what} {num(load)} kg > {rating_name} {num(rating)} kg" for what, load, rating_name, rating in
+    over = [(what, load, rating_name, rating) for what, load, rating_name, rating in
             (("laden", mass, "GVWR", limits.gvwr), ("front axle", front, "GAWR front", limits.gawr_front),
              ("rear axle", rear, "GAWR rear", limits.gawr_rear)) if load > rating]
     if not over:
         return []
-    return [Reason(MASS, f"with the pack {num(pack.mass)} kg and the motor, inverter and charger "
-                         f"{num(parts_mass(combination))} kg: {'; '.join(over)}")]
+    return [Reason(MASS, lambda: f"with the pack {num(pack.mass)} kg and the motor, inverter and charger "
+                                 f"{num(parts_mass(combination))} kg: " + "; ".join(
+                                     f"{what} {num(load)} kg > {rating_name} {num(rating)} kg"
+                                     for what, load, rating_name, rating in over))]
 
 
-def drive_reasons(pack: Pack, motor: Motor, inverter: Inverter | None) -> list[Reason]:
+def drive_reasons(pack: Pack, motor: Motor, inverter: Inverter | None, load: Load | None = None) -> list[Reason]:
     """The reasons of the motor and inverter on ``pack``: pairing, then (if paired) the voltage windows at full and
     empty and the currents. An inverter that is not known to drive the motor is rejected for that alone: its
-    windows and ratings are not checked (the motor's are)."""
+    windows and ratings are not checked (the motor's are). ``load``: the motor's :func:`peak_load` on ``pack``,
+    if already computed (the same for every inverter)."""
     pairing = pairing_reasons(motor, inverter)
     if pairing:
         inverter = None
-    return (pairing + full_voltage_reasons(pack, motor, inverter) + empty_voltage_reasons(pack, motor, inverter)
-            + current_reasons(pack, motor, inverter))
+    load = load or peak_load(motor, pack)
+    return (pairing + full_voltage_reasons(pack, motor, inverter) + empty_voltage_reasons(pack, motor, inverter, load)
+            + current_reasons(pack, motor, inverter, load))
 
 
 def rejections(combination: Combination, limits: AxleLimits | None = None,
@@ -373,8 +413,9 @@ def enumerate_combinations(catalogue: Catalogue, series, parallel, limits: AxleL
     for module, s, p in (chosen if packs is None else chosen[packs]):
         pack = pack_of(module, s, p, packaging_mass_fraction)
         by_charger = [charger_reasons(pack, charger) for charger in chargers]
+        loads = {id(m): peak_load(m, pack) for m in catalogue.motors}       # one per motor, not per inverter
         for motor, inverter in drives:
-            drive = drive_reasons(pack, motor, inverter)
+            drive = drive_reasons(pack, motor, inverter, loads[id(motor)])
             for charger, charging in zip(chargers, by_charger):
                 c = Combination(motor, inverter, module, s, p, charger)
                 yield c, combine(drive, charging, mass_reasons(pack, c, limits))
