@@ -183,8 +183,16 @@ def main():
     ap.add_argument("--quick", action="store_true",
                     help="the suite's smoke run: no warm-up, two command modules' imports, no review-repo")
     args = ap.parse_args()
+    import compileall
+
+    import evbook
+
+    # as an installed evbook runs (pip compiles its bytecode): an editable checkout under PYTHONDONTWRITEBYTECODE
+    # would otherwise compile the package's modules again in every process measured (about 0.15 s each)
+    compileall.compile_dir(str(Path(evbook.__file__).parent), quiet=1)
     print(f"evbook commands, median of {args.runs} after a warm-up; load average {os.getloadavg()[0]:.2f}, "
-          f"{os.cpu_count()} CPUs")
+          f"{os.cpu_count()} CPUs; PYTHONDONTWRITEBYTECODE={os.environ.get('PYTHONDONTWRITEBYTECODE', '')!r}, "
+          "the package's bytecode compiled first")
     warm = not args.quick
     bare = wall([sys.executable, "-c", "pass"], args.runs, warm_up=warm)
     deps = wall([sys.executable, "-c", f"import {DEPENDENCIES}"], args.runs, warm_up=warm)

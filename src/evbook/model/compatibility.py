@@ -439,16 +439,18 @@ class Tally:
 def count_rejections(results) -> Tally:
     """A :class:`Tally` of ``(combination, reasons)`` pairs (:func:`enumerate_combinations`)."""
     evaluated = passing = 0
-    by_reason: Counter = Counter()
-    only: Counter = Counter()
+    by_reason: dict = dict.fromkeys(CODES, 0)
+    only: dict = dict.fromkeys(CODES, 0)
     for _, reasons in results:
         evaluated += 1
-        codes = {r.code for r in reasons}
-        if not codes:
+        if not reasons:
             passing += 1
-        by_reason.update(codes)
+            continue
+        codes = {r.code for r in reasons}
+        for code in codes:
+            by_reason[code] += 1
         if len(codes) == 1:
-            only.update(codes)
+            only[code] += 1
     order = list(CODES)
     return Tally(evaluated, passing, {k: by_reason[k] for k in order if by_reason[k]},
                  {k: only[k] for k in order if only[k]})
