@@ -11,10 +11,16 @@ import pytest
 from vehicles import TEMPLATE, VEHICLES, variant, write_yaml
 
 
-#: Session fixtures that are slow to make (compiling the F-150's ~1,400 formulas in the formulas engine takes
-#: ~15 s): with ``-n`` (``--dist loadgroup``, pyproject.toml) every test that uses one runs on the same
-#: worker, so each is made once per run rather than once per worker.
-SHARED_SLOW_FIXTURES = ("f150_engine", "f150_model")
+#: Session fixtures that are slow to make, each with its xdist group: with ``-n`` (``--dist loadgroup``,
+#: pyproject.toml) every test that uses one runs on the same worker, so each is made once per run rather than
+#: once per worker (compiling the F-150's formulas in the formulas engine takes ~18 s; LibreOffice's
+#: recalculation of the test vehicles ~13 s, its PDFs of them ~10 s, its saves of the round trip ~17 s;
+#: Gnumeric's saves ~8 s; the print reports of every template and the one-model matrix of powertrains ~7-10 s).
+#: The names are unique in the suite (tests/test_shared_fixtures.py).
+SHARED_SLOW_FIXTURES = {"f150_engine": "formulas-f150", "f150_model": "formulas-f150",
+                        "libreoffice_books": "libreoffice-books", "rendered": "libreoffice-pdf",
+                        "saved": "libreoffice-roundtrip", "gnumeric_saves": "gnumeric-saves",
+                        "reports": "print-reports", "matrix": "one-model-matrix"}
 
 
 #: Names that, called in a test's body or used as its fixtures, recompute a whole workbook with the formulas
@@ -27,7 +33,7 @@ def pytest_collection_modifyitems(config, items):
     for item in items:
         used = [name for name in SHARED_SLOW_FIXTURES if name in getattr(item, "fixturenames", ())]
         if used:
-            item.add_marker(pytest.mark.xdist_group("formulas-f150"))
+            item.add_marker(pytest.mark.xdist_group(SHARED_SLOW_FIXTURES[used[0]]))
         code = getattr(getattr(item, "function", None), "__code__", None)
         if FORMULAS_FIXTURES & set(getattr(item, "fixturenames", ())) or (
                 code is not None and FORMULAS_ENGINE_CALLS & set(code.co_names)):
@@ -90,6 +96,18 @@ def f150_engine(built_books):
     from evbook.verify.engines import FormulasModel
 
     return FormulasModel(built_books["f150"][1])
+
+
+@pytest.fixture(scope="session")
+def libreoffice_books(built_books):
+    """{xlsx path: LibreOffice's recalculation of it} of every workbook of :func:`built_books`, in one soffice
+    call for the run (skips without LibreOffice, fails under CI=true)."""
+    from _lo import require_libreoffice
+
+    from evbook.verify.engines import recalculate_libreoffice
+
+    require_libreoffice()
+    return recalculate_libreoffice([x for _, x in built_books.values()])
 
 
 @pytest.fixture(scope="session")

@@ -47,10 +47,8 @@ def test_formulas_engine_reproduces_every_cached_value(built_books, key, request
 
 
 @pytest.mark.libreoffice
-def test_libreoffice_reproduces_every_cached_value(built_books):
-    require_libreoffice()
-    paths = [x for _, x in built_books.values()]
-    recalculated = recalculate_libreoffice(paths)
+def test_libreoffice_reproduces_every_cached_value(built_books, libreoffice_books):
+    recalculated = libreoffice_books            # one soffice call for the run (tests/conftest.py)
     for key, (_, path) in built_books.items():
         _assert_agree(cached_values(path), recalculated[path], key)
 

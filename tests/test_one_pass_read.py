@@ -16,7 +16,6 @@ from openpyxl.utils.cell import coordinate_to_tuple
 from _excel_emul import TRANSFORMS, excel_resave, openpyxl_resave
 from evbook.io.xlsx_open import load_workbook
 from evbook.workbook.book_file import Snapshot
-from evbook.workbook.build import build_workbook
 from vehicles import TEMPLATE
 
 
@@ -86,8 +85,9 @@ def assert_same_as_openpyxl(data: bytes, cached: bool = True) -> int:
 
 
 @pytest.fixture(scope="module")
-def f150(tmp_path_factory):
-    return build_workbook(TEMPLATE, tmp_path_factory.mktemp("one_pass") / "f150.xlsx").output
+def f150(_template_book):
+    """The F-150 template's workbook, built once for the run (tests/conftest.py); read only."""
+    return _template_book
 
 
 def test_the_f150_as_evbook_writes_it(f150):

@@ -85,11 +85,9 @@ def test_awd_needs_both_motors():
 
 
 @pytest.mark.parametrize("name", sorted(TEMPLATES))
-def test_templates_build_and_read_back(tmp_path, name):
-    out = tmp_path / f"{name}.xlsx"
+def test_templates_build_and_read_back(tmp_path, name, template_books):
+    out = template_books[name]                  # the template built once for the run (tests/conftest.py); read only
     runner = CliRunner()
-    res = runner.invoke(main, ["build", str(TEMPLATES[name]), "-o", str(out)])
-    assert res.exit_code == 0, res.output
     wb = openpyxl.load_workbook(out)
     inp = load(TEMPLATES[name])
     for t in inp.acceleration:

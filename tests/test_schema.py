@@ -21,7 +21,6 @@ from evbook.io.fields import key_text
 from evbook.io.loader import from_data
 from evbook.io.schema import COMMITTED_PATH, json_schema, schema_text
 from evbook.workbook.book_file import open_workbook
-from evbook.workbook.build import build_workbook
 from evbook.workbook.readback import read_raw
 
 from vehicles import VEHICLES, variant
@@ -241,13 +240,9 @@ READBACK = ("f150", "f150-epa", "ioniq5_awd", "f150-tesla-modules", "f150-conver
 
 
 @pytest.fixture(scope="module")
-def read_back(tmp_path_factory):
-    out = {}
-    for stem in READBACK:
-        book = tmp_path_factory.mktemp("books") / f"{stem}.xlsx"
-        build_workbook(ROOT / "templates" / f"{stem}.yaml", book)
-        out[stem] = read_raw(open_workbook(book), book.name)[0]
-    return out
+def read_back(template_books):
+    """The inputs read back from each READBACK template's workbook (built once for the run, tests/conftest.py)."""
+    return {stem: read_raw(open_workbook(template_books[stem]), f"{stem}.xlsx")[0] for stem in READBACK}
 
 
 @pytest.mark.parametrize("stem", READBACK)

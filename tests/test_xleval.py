@@ -16,10 +16,8 @@ import xlsxwriter
 
 from evbook.verify import engines, xleval
 from evbook.verify.engines import compare, is_error
-from evbook.workbook.build import build_workbook
 
 from _xlsx import xleval_values
-from vehicles import ROOT
 
 LO = pytest.mark.skipif(not engines.libreoffice_available(), reason="LibreOffice (soffice) not installed")
 
@@ -92,9 +90,8 @@ def test_xleval_reproduces_the_python_model_on_every_test_vehicle(built_books):
 
 @pytest.mark.parametrize("template", ["f150.yaml", "bolt_ev.yaml", "ioniq5_awd.yaml", "env200_van.yaml",
                                       "f150-epa.yaml"])
-def test_xleval_reproduces_the_python_model_on_the_templates(template, tmp_path):
-    book = tmp_path / "t.xlsx"
-    build_workbook(ROOT / "templates" / template, book)
+def test_xleval_reproduces_the_python_model_on_the_templates(template, template_books):
+    book = template_books[template.removesuffix(".yaml")]         # built once for the run (tests/conftest.py)
     values = _xleval_of(book)
     assert compare(engines.cached_values(book), values, rtol=1e-9) == []
 
@@ -130,9 +127,9 @@ def test_xleval_agrees_with_libreoffice_on_excel_corner_cases(tmp_path):
 
 @pytest.mark.libreoffice
 @LO
-def test_xleval_agrees_with_libreoffice_on_the_test_vehicles(built_books, tmp_path):
+def test_xleval_agrees_with_libreoffice_on_the_test_vehicles(built_books, libreoffice_books):
     books = [b for _, b in built_books.values()]
-    lo = engines.recalculate_libreoffice(books)
+    lo = libreoffice_books                      # the run's one recalculation of these books (tests/conftest.py)
     for book in books:
         assert compare(lo[book], _xleval_of(book), rtol=1e-9) == [], book.name
 

@@ -29,6 +29,7 @@ slower).
 
 from __future__ import annotations
 
+import functools
 import re
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
@@ -43,7 +44,7 @@ from ..model.live_run import agrees, python_name_of
 from ..io.typed_inputs import cells_by_key, differences
 from ..model.pipeline import compute_models
 from ..workbook.build_record import read_record
-from ..workbook.formula_meaning import difference, formula_tokens
+from ..workbook.formula_meaning import difference
 from ..workbook.addresses import CHECKS, SHEET_CHECKS, letter
 from ..workbook.readback import read_raw
 from ..workbook.book_file import name_area, name_ref, open_workbook
@@ -174,28 +175,42 @@ def _names_by_cell(names: dict) -> dict:
     return {cell: name for name, cell in _cells_of_names(names).items()}
 
 
+#: a reference's slot in a formula shape (:func:`evbook.verify.xleval.shape_of`), with its sheet when qualified
+_SLOT_IN_SHAPE = re.compile(r"(?:('(?:[^']|'')+'|[^\s'!(),;:=+\-*/^&<>{}\"]+)!)?__ref(\d+)__")
+#: an identifier of a formula shape outside its string literals (group 1), not a function's: a defined name if the
+#: workbook has one of that name (a sheet prefix, TRUE and FALSE are not)
+_NAME_IN_SHAPE = re.compile(r'"(?:[^"]|"")*"|(?<![A-Za-z0-9_.\\])([A-Za-z_\\][A-Za-z0-9_.\\]*)(?![A-Za-z0-9_.\\(!])')
+
+
+@functools.lru_cache(maxsize=8192)
+def _shape_references(shape: str, sheet: str) -> tuple:
+    """(the sheet of each reference slot, in slot order; the lower-case identifiers) of a formula shape on
+    ``sheet``: formulas filled down a column share one shape, so a workbook's few hundred shapes are read once
+    for its thousands of formulas."""
+    sheets: dict = {}
+    for m in _SLOT_IN_SHAPE.finditer(shape):
+        q = m.group(1)
+        sheets[int(m.group(2))] = (q[1:-1].replace("''", "'") if q.startswith("'") else q).upper() if q else sheet
+    names = tuple(m.group(1).lower() for m in _NAME_IN_SHAPE.finditer(shape)
+                  if m.group(1) and not m.group(1).startswith("__ref") and m.group(1).upper() not in ("TRUE", "FALSE"))
+    return tuple(sheets[k] for k in sorted(sheets)), names
+
+
 def _referenced_cells(text: str, sheet: str, names: dict) -> set:
-    """Cells (sheet, A1) a formula refers to, names resolved through ``names`` ({lower name: [(sheet, A1)]})."""
+    """Cells (sheet, A1) a formula refers to, names resolved through ``names`` ({lower name: [(sheet, A1)]}); a
+    range of more than 5,000 cells, or a whole column or row, is left out."""
     from openpyxl.utils.cell import get_column_letter, range_boundaries
 
+    shape, refs = xleval.shape_of(text)
+    sheets, idents = _shape_references(shape, sheet.upper())
     out = set()
-    try:
-        toks = formula_tokens(text, sheet)
-    except ValueError:
-        return out
-    for t in toks:
-        if t.kind == "name":
-            out.update(names.get(t.value, ()))
-        elif t.kind == "ref":
-            sh, _, ref = t.value.rpartition("!")
-            try:
-                c1, r1, c2, r2 = range_boundaries(ref)
-            except ValueError:
-                continue
-            if None in (c1, r1, c2, r2) or (r2 - r1 + 1) * (c2 - c1 + 1) > 5000:
-                continue
-            out.update((sh or sheet.upper(), f"{get_column_letter(c)}{r}")
-                       for r in range(r1, r2 + 1) for c in range(c1, c2 + 1))
+    for ident in idents:
+        out.update(names.get(ident, ()))
+    for sh, ref in zip(sheets, refs):
+        c1, r1, c2, r2 = range_boundaries(ref)
+        if (r2 - r1 + 1) * (c2 - c1 + 1) > 5000:
+            continue
+        out.update((sh, f"{get_column_letter(c)}{r}") for r in range(r1, r2 + 1) for c in range(c1, c2 + 1))
     return out
 
 
