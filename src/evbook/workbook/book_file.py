@@ -212,20 +212,11 @@ def _snap_cell(c, coordinate: str, strings: list, dates: tuple, epoch, shared_fo
     data_type = c.get("t", "n")
     style_id = c.get("s", 0)
     if style_id:
-        style_id = int(style_id)          # as openpyxl, for every cell (a malformed index fails the read)
-    v = formula = None
-    for child in c:              # one pass over the children (the first <v>, the first <f>) for find()'s two
-        tag = child.tag
-        if tag == _V_TAG:
-            if v is None:
-                v = child
-        elif tag == _F_TAG and formula is None:
-            formula = child
+        style_id = int(style_id)
+    value = None if data_type == "inlineStr" else (c.findtext(_V_TAG, None) or None)
+    formula = c.find(_F_TAG)
     if formula is not None:
-        return _SnapCell(coordinate, _formula(formula, coordinate, shared_formulas), "f",
-                         _cached_value(data_type, v.text if v is not None else None, strings)
-                         if data_type != "inlineStr" else _cached(c, strings))
-    value = None if data_type == "inlineStr" or v is None else (v.text or None)
+        return _SnapCell(coordinate, _formula(formula, coordinate, shared_formulas), "f", _cached(c, strings))
     if value is not None:
         if data_type == "n":
             value = _number(value)
