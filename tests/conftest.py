@@ -1,6 +1,6 @@
 """Shared fixtures: built workbooks of the test vehicles, built once per session, and one formulas model of the
-F-150 workbook (compiling ~1,000 formulas is the slowest step of the suite; ``FormulasModel.calculate`` leaves
-the model unchanged, tests/test_engines.py::test_formulas_input_override)."""
+F-150 workbook (compiling its 3,571 formulas, ~18 s, is the slowest step of the suite; ``FormulasModel.calculate``
+leaves the model unchanged, tests/test_engines.py::test_formulas_input_override)."""
 
 from __future__ import annotations
 

@@ -29,8 +29,8 @@ class UnsupportedWorkbook(ValueError):
 class FormulasModel:
     """A workbook loaded into the ``formulas`` engine, ready to recalculate.
 
-    Loading is the slow part (about a second for a few hundred formulas), so
-    keep one model to evaluate several sets of inputs.
+    Loading is the slow part (about 5 ms a formula: 18 s for the F-150's 3,571), so
+    keep one model to evaluate several sets of inputs, or load only the ``outputs`` you read.
 
     Parameters
     ----------
