@@ -78,8 +78,7 @@ class FormulasModel:
                 f"sheets whose name contains an apostrophe: {bad}"
             )
         self._sheet_of = {s.upper(): s for s in self.sheets}
-        wanted = list(self.formula_cells) if outputs is None else [(s, a.replace("$", "").upper())
-                                                                   for s, a in outputs]
+        wanted = list(self.formula_cells) if outputs is None else _cells(outputs)
         unknown = [f"{s}!{a}" for s, a in wanted if (s, a) not in self.formula_cells]
         if unknown:
             raise KeyError(f"outputs {', '.join(unknown[:5])}: no formula cell of {self.path}")
@@ -98,10 +97,9 @@ class FormulasModel:
         self._nodes = {
             k for k in self._xl.dsp.data_nodes if isinstance(k, str)
         }
-        self._all = outputs is None
         #: the formula cells this model computes (every one, unless ``outputs`` chose some)
-        self.computed = [c for c in self.formula_cells if self.key(*c) in self._nodes] if outputs is not None \
-            else list(self.formula_cells)
+        self.computed = list(self.formula_cells) if outputs is None else \
+            [c for c in self.formula_cells if self.key(*c) in self._nodes]
 
     def _explain(self, exc) -> str:
         text = exc.args[1] if len(exc.args) > 1 else str(exc)
@@ -160,12 +158,13 @@ class FormulasModel:
             if k not in self._nodes:
                 raise KeyError(
                     f"input {sheet}!{addr}: no formula of {self.path}"
-                    f"{'' if self._all else ' that this model computes'} depends on that cell"
+                    f"{'' if len(self.computed) == len(self.formula_cells) else ' that this model computes'}"
+                    " depends on that cell"
                 )
             given[k] = value
         wanted = None
         if outputs is not None:
-            cells = [(s, a.replace("$", "").upper()) for s, a in outputs]
+            cells = _cells(outputs)
             missing = [f"{s}!{a}" for s, a in cells if self.key(s, a) not in self._nodes]
             if missing:
                 raise KeyError(f"outputs {', '.join(missing[:5])}: not a cell this model computes")
@@ -213,6 +212,11 @@ class FormulasModel:
                         out[cell] = plain(arr[i, j])
                         break
         return out
+
+
+def _cells(cells) -> list:
+    """``(sheet, "A1")`` pairs with the address as the model keys it (upper case, no ``$``)."""
+    return [(s, a.replace("$", "").upper()) for s, a in cells]
 
 
 def _complete(xl, stack: set) -> None:
