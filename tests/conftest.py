@@ -4,11 +4,20 @@ leaves the model unchanged, tests/test_engines.py::test_formulas_input_override)
 
 from __future__ import annotations
 
+import gc
 import shutil
 
 import pytest
 
+from evbook.cli import GC_THRESHOLDS
 from vehicles import TEMPLATE, VEHICLES, variant, write_yaml
+
+
+def pytest_configure(config):
+    """The garbage collector's schedule of evbook's commands (evbook.cli.GC_THRESHOLDS) in every worker: a
+    worker holds the session's workbooks and engines' models, which the default schedule scans again and
+    again."""
+    gc.set_threshold(*GC_THRESHOLDS)
 
 
 #: Session fixtures that are slow to make, each with its xdist group: with ``-n`` (``--dist loadgroup``,

@@ -9,6 +9,7 @@ convention: ``evbook: error: <command>: <what is wrong> (see evbook <command>
 
 from __future__ import annotations
 
+import gc
 import sys
 from pathlib import Path
 
@@ -22,6 +23,15 @@ def _one_line(text) -> str:
     return " ".join(str(text).split())
 
 
+#: The cyclic garbage collector's thresholds for a command (Python's default is (700, 10, 10)). A command holds
+#: a few hundred thousand live objects (a workbook's cells, the formulas' closures) that are not garbage, and
+#: the default schedule scans them again and again: on the F-150, median of 3 whole processes, `check`
+#: 1.43 s -> 1.21 s, `snapshot` 1.29 -> 1.13 s, `diff` 1.60 -> 1.32 s, `build` 1.00 -> 0.98 s; peak memory
+#: 106.8 -> 108.1 MB for check, 61.2 -> 61.5 MB for select (gc off entirely: 112 MB, no faster).
+#: Cycles are still collected, less often.
+GC_THRESHOLDS = (50_000, 20, 20)
+
+
 def _fail(exc: EvbookError):
     click.echo(f"evbook: error: {_one_line(exc)}", err=True)
     sys.exit(exc.exit_code)
@@ -31,6 +41,7 @@ class _OneLineGroup(click.Group):
     """A click group whose usage errors, and OS errors nobody caught, are one line on stderr, exit 2."""
 
     def main(self, args=None, prog_name=None, complete_var=None, standalone_mode=True, **extra):
+        gc.set_threshold(*GC_THRESHOLDS)
         try:
             rv = super().main(args=args, prog_name=prog_name or "evbook", complete_var=complete_var,
                               standalone_mode=False, **extra)
