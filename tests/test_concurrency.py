@@ -115,6 +115,7 @@ def test_two_builds_to_one_path_forced_to_overlap_20_rounds(tmp_path, monkeypatc
     assert outcomes == [3] * 20
 
 
+@pytest.mark.slow
 def test_two_processes_the_second_waits_then_refuses(tmp_path):
     """As two engineers would: real processes, the first one's write slowed by the test hook."""
     a = write_yaml(tmp_path / "a.yaml", steady())

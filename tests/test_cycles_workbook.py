@@ -148,6 +148,7 @@ def test_libreoffice_recomputes_and_an_edited_mass_moves_the_cycle_outputs(f150_
     assert before["cycles_results_stale"] is False
 
 
+@pytest.mark.slow
 def test_weak_vehicle_misses_us06_and_the_sheet_says_where(tmp_path):
     y = write_yaml(tmp_path / "weak.yaml", variant(battery__max_power="45 kW"))
     x = tmp_path / "weak.xlsx"
@@ -238,6 +239,7 @@ def test_export_keeps_the_cycles(f150_book, tmp_path):
     assert back.si["drivetrain_regen_fraction"] == load(f150_book[0]).si["drivetrain_regen_fraction"]
 
 
+@pytest.mark.slow
 def test_check_reports_stale_trace_following_after_an_edit(f150_book, tmp_path):
     """An edited auxiliary power moves the live cycle formulas (no finding) but makes the trace following stale."""
     from evbook.verify.check import check_workbook

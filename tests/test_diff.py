@@ -424,6 +424,7 @@ def test_range_constant_and_local_names(tmp_path):
 # --------------------------------------------------------------------------
 
 
+@pytest.mark.slow
 def test_snapshot_is_deterministic_and_round_trips(books):
     text = snapshot(books["f150"])
     assert text == snapshot(books["f150_again"])
@@ -470,6 +471,7 @@ def test_write_golden_command_writes_the_snapshot(books, tmp_path):
     assert out.read_text() == snapshot(books["f150"])
 
 
+@pytest.mark.slow
 def test_diff_command_exit_codes(books, tmp_path):
     result = _cli(books["f150"], books["f150_again"])
     assert result.exit_code == 0 and "no changes" in result.stdout
@@ -528,6 +530,7 @@ def test_golden_agrees_with_the_paper_and_hand_calculations():
     assert g[("cell", g[("name", "checks_master")][1])] == ("formula", "TRUE")
 
 
+@pytest.mark.slow
 def test_units_from_the_names_sheet_are_shown(tmp_path):
     """The Names sheet lists every defined name with its unit; diff prints it beside the values."""
     import yaml as _yaml

@@ -101,6 +101,7 @@ def _evbook(args, cwd):
     return subprocess.run([sys.executable, "-m", "evbook", *args], cwd=cwd, capture_output=True, text=True, timeout=300)
 
 
+@pytest.mark.slow
 def test_the_readme_commands_run_and_print_the_papers_f150(tmp_path):
     text = (ROOT / "README.md").read_text(encoding="utf-8")
     shutil.copytree(ROOT / "templates", tmp_path / "templates")

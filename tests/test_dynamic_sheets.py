@@ -137,6 +137,7 @@ def test_staleness_flag_follows_edits(books, engine, name, value, row, stale):
     assert result[dn["dynamic_results_stale"]] is stale
 
 
+@pytest.mark.slow
 def test_a_run_that_never_reaches_60_mph_says_so(tmp_path):
     y = write_yaml(tmp_path / "steep.yaml", variant(environment__grade="25 deg"))
     out = tmp_path / "steep.xlsx"

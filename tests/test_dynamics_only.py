@@ -60,6 +60,7 @@ def _texts(ws):
 ERRORS = ("#NAME?", "#REF!", "#VALUE!", "#DIV/0!", "#N/A", "#NUM!", "#NULL!")
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("template", ["bolt_ev", "ioniq5_awd", "f150"])
 def test_a_dynamics_only_file_builds_and_says_what_it_cannot_show(tmp_path, template):
     src = dynamics_only(ROOT / "templates" / f"{template}.yaml", tmp_path)
@@ -108,6 +109,7 @@ def test_a_dynamics_only_file_builds_and_says_what_it_cannot_show(tmp_path, temp
     assert again.si == inputs.si and not again.has_range
 
 
+@pytest.mark.slow
 def test_dynamics_only_round_trip_after_an_edit(tmp_path):
     src = dynamics_only(ROOT / "templates" / "ioniq5_awd.yaml", tmp_path)
     book = tmp_path / "dyn.xlsx"

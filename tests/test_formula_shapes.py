@@ -43,6 +43,7 @@ def test_one_read_of_the_xml_gives_what_openpyxl_reads(template_books):
     assert multi_cell_names(names) == multi_cell_names({n: ref for n, (_, ref) in defined_names(book).items()})
 
 
+@pytest.mark.slow
 def test_every_formula_of_the_templates_and_test_vehicles_follows_the_array_rule(template_books, built_books):
     books = {**{f"template {k}": p for k, p in template_books.items()},
              **{f"vehicle {k}": x for k, (_, x) in built_books.items()}}

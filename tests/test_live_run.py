@@ -204,6 +204,7 @@ def test_edits_move_the_live_run_to_a_build_of_the_edited_yaml(tmp_path):
     assert v["dynamic_results_stale"] is True and v["zero_to_sixty_status"] == "STALE"
 
 
+@pytest.mark.slow
 def test_check_holds_the_live_run_against_python_on_the_edited_inputs(template_book):
     """``evbook check`` after an edit of the battery mass: the Python results are stale, the live ones are
     recomputed and held against a fresh Python run on the edited inputs (a note, no problem)."""

@@ -86,6 +86,7 @@ def test_check_catches_a_formula_replaced_by_a_constant(book):
     assert f"overwritten formula: cruise_drag_force ({sheet}!D{row})" in result.output
 
 
+@pytest.mark.slow
 def test_check_catches_text_in_an_input_cell(book):
     sheet, row = _row(book, "battery_mass")
     edit(book, {(sheet, f"C{row}"): "heavy"})
@@ -103,6 +104,7 @@ def test_check_catches_a_deleted_defined_name(book):
     assert "defined name: range_trip_energy: missing or broken" in result.output
 
 
+@pytest.mark.slow
 def test_check_reports_stale_dynamic_results(book):
     sheet, row = _row(book, "battery_mass")
     edit(book, {(sheet, f"C{row}"): 1200})
@@ -141,6 +143,7 @@ def test_check_with_libreoffice_on_fresh_and_edited_books(book, tmp_path):
 
 
 # ------------------------------------------------------------------ rebuild and export
+@pytest.mark.slow
 def test_rebuild_from_an_edited_workbook(book, tmp_path):
     sheet, row = _row(book, "battery_mass")
     edit(book, {(sheet, f"C{row}"): 1200, (sheet, f"D{row}"): "lb"})
@@ -226,6 +229,7 @@ def test_foreign_file_is_not_replaced(tmp_path):
     assert result.exit_code != 0 and other.read_bytes() == b"my own file"
 
 
+@pytest.mark.slow
 def test_killed_mid_write_leaves_the_old_file_intact(tmp_path):
     out = tmp_path / "book.xlsx"
     assert run("build", TEMPLATE, "-o", out).exit_code == 0

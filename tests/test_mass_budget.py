@@ -157,6 +157,7 @@ def test_cargo_behind_the_rear_axle_unloads_the_front_and_may_lift_it(tmp_path):
     assert [cached[f"weight_{k}_status"] for k in ("gvwr", "gawr_front", "gawr_rear")] == ["PASS"] * 3
 
 
+@pytest.mark.slow
 def test_a_sensitivity_to_the_mass_the_budget_sets_is_live(tmp_path):
     """studies.sensitivity over vehicle.mass, which the budget sets: its steady-state rows are live formulas
     over the Weight sheet's W0, and an independent engine agrees with Python."""
@@ -256,6 +257,7 @@ def test_moving_a_part_rearward_speeds_a_traction_limited_rear_drive_truck_as_eq
     assert (times[1] - times[0]) == pytest.approx(oracle[1] - oracle[0], rel=1e-3)
 
 
+@pytest.mark.slow
 def test_the_weight_sheet_reads_back_and_exports_its_parts(two_parts, tmp_path):
     src, book = two_parts
     back, typed = read_inputs(book), load(src)

@@ -173,6 +173,7 @@ def _status(wb, time_name):
     return wb[sheet][f"{letter(REQUIREMENTS.status)}{row}"].value
 
 
+@pytest.mark.slow
 def test_an_edited_target_flips_its_verdict_after_build_from(books, tmp_path):
     # the Bolt's simulated 0-60 mph is about 7.0 s (FAIL at 6.5 s) and 0-100 km/h about 7.4 s (PASS at 7.5 s)
     wb = openpyxl.load_workbook(books["bolt_ev"], data_only=True)
@@ -217,6 +218,7 @@ def test_per_axle_gears_load_as_inputs():
     assert "front_motor_gear_ratio" not in plain.si          # absent: the physics falls back to drivetrain
 
 
+@pytest.mark.slow
 def test_per_axle_gears_are_cells_and_round_trip(tmp_path):
     src = write(tmp_path / "gears.yaml", _awd_with_gears())
     book = tmp_path / "gears.xlsx"
@@ -287,6 +289,7 @@ def test_a_motors_list_reads_into_the_front_and_rear_cells(tmp_path):
         from_data(d)
 
 
+@pytest.mark.slow
 def test_an_efficiency_table_is_two_named_columns_and_round_trips(tmp_path):
     d = data("env200_van")
     d["motor"]["efficiency"] = [["0 rpm", 0.85], ["6000 rpm", 0.94], ["10390 rpm", 0.9]]

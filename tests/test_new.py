@@ -140,6 +140,7 @@ def _console_blocks(text: str):
     return out
 
 
+@pytest.mark.slow
 def test_the_tutorials_commands_print_what_it_shows(tmp_path):
     """docs/tutorial.md: each command runs and prints the lines the page shows (``...``: lines left out; a
     line ending in ``...``: its start), with the edit of step 4 made as the page describes it."""

@@ -146,6 +146,7 @@ def test_a_table_and_a_datasheet_motor_of_the_same_curve_give_the_same_results()
     assert g1.start.slope == pytest.approx(g2.start.slope, rel=1e-9)
 
 
+@pytest.mark.slow
 def test_front_and_rear_ratios_of_their_own_give_a_window_per_axle_and_no_shared_one(tmp_path):
     """An AWD vehicle whose axles have reduction gears of their own: the same output names as the AWD cell
     of the matrix; the shared ratio's window is n/a (neither PASS nor FAIL); each axle's window is a number

@@ -141,6 +141,7 @@ def _names(path):
     return {k: val for k, val in c.names.items()}
 
 
+@pytest.mark.slow
 def test_a_pack_equal_to_the_papers_battery_gives_every_output_within_1e_9(tmp_path):
     """100 modules in series of 3 V nominal, 2 V empty, 700 A peak, no resistance: 300 V, 140 kW
     (100 x 2 V x 700 A), 1000 lb (100 x 4.5359237 kg) and 0.5 MJ/kg x 1000 lb of usable energy."""

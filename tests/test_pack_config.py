@@ -67,6 +67,7 @@ def fails(tmp_path, data, series, parallel) -> list:
     return failed
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("template", [TESLA, LEAF], ids=["tesla", "leaf"])
 def test_the_derived_configuration_is_minimal(tmp_path, template):
     data = lean(template)

@@ -236,6 +236,7 @@ def test_staleness_flag_follows_a_battery_mass_edit(books, name):
         model.calculate({(sheet_r, f"C{row_r}"): 300.0})
 
 
+@pytest.mark.slow
 def test_check_rebuild_export_diff_round_trip_the_awd_workbook(books, tmp_path):
     src = TEMPLATES["ioniq5_awd"]
     book = tmp_path / "ioniq.xlsx"

@@ -121,6 +121,7 @@ def test_limiter_sets_top_speed_in_the_workbook(tmp_path):
     assert wb[dest[0]][dest[1].replace("$", "")].value == pytest.approx(123.0, rel=1e-12)
 
 
+@pytest.mark.slow
 def test_paper_vehicle_with_rotating_mass_gear_loss_and_limiter(tmp_path):
     """The F-150 (motor table) keeps its Dynamic sheet; the run honours the new keys and watches them."""
     from _time_oracle import simulate_zero_to_sixty

@@ -5,6 +5,8 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
+import pytest
+
 from click.testing import CliRunner
 
 from evbook.cli import main
@@ -29,6 +31,7 @@ def test_input_reference_is_generated_from_the_schema():
     assert "| `requirements.grade` |  | angle | rad | `6 %` |" in text       # a default, as YAML writes it
 
 
+@pytest.mark.slow
 def test_output_names_are_the_built_workbooks_names():
     text = output_names()
     assert _committed("output-names.md") == text, FIX
@@ -48,6 +51,7 @@ def test_cli_reference_is_every_commands_help():
             assert help_text.splitlines()[2].strip() in text, name        # its first help line
 
 
+@pytest.mark.slow
 def test_the_reference_command_says_when_pages_are_current():
     res = CliRunner().invoke(main, ["reference"])
     assert res.exit_code == 0, res.output

@@ -4,6 +4,7 @@ every template and test vehicle with the formula tokenizer (openpyxl's, through 
 
 from __future__ import annotations
 
+import pytest
 from openpyxl.utils.cell import get_column_letter, range_boundaries
 
 from evbook.verify.cells import formula_cells
@@ -42,6 +43,7 @@ def _resolved(path) -> dict:
     return out
 
 
+@pytest.mark.slow
 def test_every_formula_shape_refers_to_the_cells_the_tokenizer_reads(template_books):
     """Of every template (every powertrain, pack and mass budget), the first three formulas of each shape on each
     sheet (the shape's reading is what is shared; the tokenizer takes about a millisecond a formula)."""

@@ -55,6 +55,7 @@ def faster(tmp_path_factory):
     return values_of(variant(tmp_path_factory, "speed", "cruise_speed: 80 mph", "cruise_speed: 110 mph"))
 
 
+@pytest.mark.slow
 def test_every_headline_name_exists_in_the_templates(base, tmp_path_factory):
     """The headline set names what the workbooks define: each exact name in the F-150 (the continuous-duty
     and towing demands in the F-150 with its motor's ratings and a trailer, the pack's in the F-150 with Tesla
@@ -195,6 +196,7 @@ def test_json_report(base, faster):
     assert v["old"] == "PASS" and v["new"] == "FAIL" and v["margin_unit"] == "kW"
 
 
+@pytest.mark.slow
 def test_review_command_exit_codes_and_bad_options(tmp_path):
     old = tmp_path / "a.yaml"
     new = tmp_path / "b.yaml"

@@ -60,6 +60,7 @@ def test_an_edited_unit_fails_the_master_check(engine):
     assert result[dn["checks_master"]] is True
 
 
+@pytest.mark.slow
 def test_check_names_an_edited_unit_and_a_failing_workbook_check(book):
     sheet, row = _row(book, "vehicle_frontal_area")
     wb = openpyxl.load_workbook(book)

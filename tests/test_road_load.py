@@ -233,6 +233,7 @@ def _compare_books(p_book, c_book, p_vals, c_vals):
     assert not bad, f"{len(bad)} names differ, e.g. {list(bad.items())[:5]}"
 
 
+@pytest.mark.slow
 def test_paper_terms_as_coefficients_give_every_workbook_value_xleval(tmp_path):
     """Both workbooks recalculated from their constants by xleval (LibreOffice below: the same comparison; the
     formulas engine recomputes these formulas in tests/test_crosscheck.py)."""

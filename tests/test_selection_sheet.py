@@ -150,6 +150,7 @@ def test_the_f150_sheet_live_formulas_through_the_formulas_engine(f150_book):
     assert check_live(path, got, data["candidates"][:10]) == 9 * min(10, data["passing"])
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("template", ["f150-epa", "env200-leaf-modules"])
 def test_a_measured_road_load_and_a_pack_of_modules_sheet_and_apply(template, tmp_path):
     """The formulas of a measured road load (f150-epa: vehicle.road_load) and a vehicle whose battery inputs are
@@ -221,6 +222,7 @@ def test_an_edited_named_input_moves_every_row_as_the_hand_formula_says(hand_boo
     assert verdicts == {"PASS", "FAIL"}           # 2/3 of 426 .. 774 km on both sides of 300 km
 
 
+@pytest.mark.slow
 def test_an_edited_frontal_area_moves_the_f150_rows_as_the_vehicle_model(f150_book, tmp_path):
     """The F-150's vehicle.frontal_area typed anew (34 -> 40 ft^2): the rows' live values equal the Python
     vehicle model of each combination with that area (an independent implementation of eqs. 1-16)."""
@@ -264,6 +266,7 @@ def assert_build_equals(path, cand: dict) -> int:
     return checked
 
 
+@pytest.mark.slow
 def test_apply_rank_1_builds_and_shows_the_rows_values(f150_book, tmp_path):
     path, data = f150_book
     new = tmp_path / "new.yaml"
@@ -286,6 +289,7 @@ def test_apply_rank_1_builds_and_shows_the_rows_values(f150_book, tmp_path):
             first["requirements"][name]["value"], rel=1e-12)
 
 
+@pytest.mark.slow
 def test_every_hand_row_applied_builds_to_its_values(hand_book, tmp_path):
     _, result, vehicle = hand_book
     inputs = load(vehicle)
@@ -305,6 +309,7 @@ def one_error_line(result, code, *words):
         assert w in lines[0], lines[0]
 
 
+@pytest.mark.slow
 def test_apply_refuses_to_overwrite_without_force(tmp_path):
     new = tmp_path / "new.yaml"
     new.write_text("mine\n", encoding="utf-8")
@@ -331,6 +336,7 @@ def cells(ws) -> dict:
             if c.value is not None}
 
 
+@pytest.mark.slow
 def test_the_workbook_is_the_builds_plus_the_selection_sheet(f150_book, tmp_path):
     path, _ = f150_book
     build_workbook(F150, tmp_path / "built.xlsx")
@@ -398,6 +404,7 @@ def test_the_selection_sheet_prints_its_table_across_pages_at_a_legible_scale(f1
     assert all(listed[i] == catalogue.part(i).name for i in listed)
 
 
+@pytest.mark.slow
 def test_a_swept_gear_applied_builds_to_its_rows_values(f150_book, tmp_path):
     """The F-150's best combination with a motor of no reduction of its own (its gear the best of the sampled
     window, not the vehicle's 10): applied, the vehicle file types that gear, and builds to the row's values."""

@@ -67,6 +67,7 @@ def test_f150_snapshot_values_match_hand_calculations(f150_snapshot):
     assert float(fields["first"]) == 0 and float(fields["max"]) == pytest.approx(12000 * 2 * 3.141592653589793 / 60)
 
 
+@pytest.mark.slow
 def test_yaml_workbook_and_openpyxl_save_give_the_same_snapshot(f150_snapshot, template_book, tmp_path):
     """Three independent sources: the YAML built in memory, the file evbook build wrote, and that file saved by
     openpyxl (which writes no cached values: every formula must be recomputed)."""
@@ -87,6 +88,7 @@ def test_yaml_workbook_and_openpyxl_save_give_the_same_snapshot(f150_snapshot, t
     assert result.output == f150_snapshot
 
 
+@pytest.mark.slow
 def test_snapshot_command_writes_and_checks(tmp_path):
     vehicle = tmp_path / "f150.yaml"
     shutil.copyfile(TEMPLATE, vehicle)
@@ -141,6 +143,7 @@ def test_parse_snapshot_round_trips(f150_snapshot):
     assert snapshot_text(parse_snapshot(f150_snapshot)) == f150_snapshot
 
 
+@pytest.mark.slow
 def test_snapshot_never_replaces_a_file_that_is_not_a_snapshot(tmp_path):
     """-o onto a vehicle file or a workbook: one line, exit 2, the file untouched; onto a snapshot: replaced."""
     from evbook.cli import main

@@ -76,6 +76,7 @@ def _xleval_of(path: Path) -> dict:
     return xleval_values(path)
 
 
+@pytest.mark.slow
 def test_xleval_reproduces_the_python_model_on_every_test_vehicle(built_books):
     """Every formula of every test workbook: xleval equals the cached value evbook's Python model wrote."""
     total = 0
