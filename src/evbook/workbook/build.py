@@ -169,6 +169,8 @@ def guard_existing(out: Path, inp, force: bool, data: bytes | None = None, exist
         return False
     if data is not None and existing == data:
         return False
+    if force:                              # replaced and kept, whatever its inputs: no need to read them
+        return True
     try:
         old = read_inputs(out, data=existing)
         differences = input_differences(old, inp)
@@ -178,10 +180,8 @@ def guard_existing(out: Path, inp, force: bool, data: bytes | None = None, exist
         reason = f"it cannot be read back as an evbook workbook ({str(exc).splitlines()[0]})"
     if reason is None:                     # same inputs, other bytes: keep the old file beside
         return True
-    if not force:
-        raise OverwriteRefused(f"{out} exists and {reason}; not replaced (use --force to replace it, keeping a "
-                               f"backup, or -o for another file)")
-    return True
+    raise OverwriteRefused(f"{out} exists and {reason}; not replaced (use --force to replace it, keeping a "
+                           f"backup, or -o for another file)")
 
 
 def build_workbook(input_file=None, output=None, *, from_book=None, force=False, progress=None,
