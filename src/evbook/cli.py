@@ -9,6 +9,7 @@ convention: ``evbook: error: <command>: <what is wrong> (see evbook <command>
 
 from __future__ import annotations
 
+import atexit
 import gc
 import sys
 from pathlib import Path
@@ -30,6 +31,17 @@ def _one_line(text) -> str:
 #: 106.8 -> 108.1 MB for check, 61.2 -> 61.5 MB for select (gc off entirely: 112 MB, no faster).
 #: Cycles are still collected, less often.
 GC_THRESHOLDS = (50_000, 20, 20)
+_freeze_at_exit = []
+
+
+def _tune_gc() -> None:
+    """Set :data:`GC_THRESHOLDS`, and freeze every object at exit (once a process): the interpreter's last
+    collection then skips what the command leaves (the memory goes back with the process), 0.1 s of a 1.0 s
+    `check` of the F-150 (median of 3, whole process). atexit runs its functions last registered first: this
+    one, registered before the command, runs after every handler the command adds."""
+    gc.set_threshold(*GC_THRESHOLDS)
+    if not _freeze_at_exit:
+        _freeze_at_exit.append(atexit.register(gc.freeze))
 
 
 def _fail(exc: EvbookError):
@@ -41,7 +53,7 @@ class _OneLineGroup(click.Group):
     """A click group whose usage errors, and OS errors nobody caught, are one line on stderr, exit 2."""
 
     def main(self, args=None, prog_name=None, complete_var=None, standalone_mode=True, **extra):
-        gc.set_threshold(*GC_THRESHOLDS)
+        _tune_gc()
         try:
             rv = super().main(args=args, prog_name=prog_name or "evbook", complete_var=complete_var,
                               standalone_mode=False, **extra)
