@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import gc
 import shutil
-import sys
 
 import pytest
 
@@ -17,11 +16,8 @@ from vehicles import TEMPLATE, VEHICLES, variant, write_yaml
 def pytest_configure(config):
     """The garbage collector's schedule of evbook's commands (evbook.cli.GC_THRESHOLDS) in every worker: a
     worker holds the session's workbooks and engines' models, which the default schedule scans again and
-    again. And pytest's rewritten test modules kept as bytecode (in tests/__pycache__, ignored by git) even
-    where the environment sets PYTHONDONTWRITEBYTECODE, as this machine's does: each worker otherwise parses
-    and rewrites every test module on every run (collection 5.6 s -> 3.2 s a process, measured)."""
+    again."""
     gc.set_threshold(*GC_THRESHOLDS)
-    sys.dont_write_bytecode = False
 
 
 #: Session fixtures that are slow to make, each with its xdist group: with ``-n`` (``--dist loadgroup``,

@@ -99,3 +99,24 @@ def test_layout_changes_no_formula_and_no_value():
         a, b = book_cells(laid_out), book_cells(bare)
         assert len(a.formulas) > 1000 and a.formulas == b.formulas, key
         assert a.values == b.values and a.names == b.names, key
+
+
+def test_the_number_policy_restyles_the_cell_as_it_stands():
+    """The policy gives a number or a formula with a number its format, and leaves a cell that a later write
+    made a boolean or a text with the format that write gave it; a number xlsxwriter refused (off the grid)
+    is skipped, not an error."""
+    wb, ws = _book()
+    policy_fmt, own = wb.add_format({"num_format": "#,##0.0"}), wb.add_format({"bold": True})
+    ws.number_policy = lambda fmt, unit, value: policy_fmt
+    ws.write_number(0, 0, 1.5)
+    ws.write_formula(1, 0, "=A1*2", None, 3.0)
+    ws.write_number(2, 0, 4.0)
+    ws.write_boolean(2, 0, True, own)                  # the number written over
+    ws.write_number(3, 0, 5.0)
+    ws.write_string(3, 0, "five", own)
+    assert ws.write_number(0, 20_000, 6.0) == -1       # beyond Excel's 16,384 columns: nothing stored
+    ws.apply_number_policy()
+    kinds = {r: (type(ws.table[r][0]).__name__, ws.table[r][0].format) for r in range(4)}
+    assert kinds == {0: ("Number", policy_fmt), 1: ("Formula", policy_fmt), 2: ("Boolean", own),
+                     3: ("String", own)}
+    assert ws.table[1][0].formula == "A1*2" and ws.table[1][0].value == 3.0     # only the format changed

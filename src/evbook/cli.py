@@ -44,6 +44,17 @@ def _tune_gc() -> None:
         _freeze_at_exit.append(atexit.register(gc.freeze))
 
 
+def _each(items):
+    """The items of a command that handles several workbooks, with a full collection between two: a workbook
+    read with openpyxl is one reference cycle (its cells point to their sheet), which :data:`GC_THRESHOLDS`
+    frees late; `evbook check` of 44 workbooks in one process peaked at 252 MB without it (161 MB with Python's
+    default schedule)."""
+    for i, item in enumerate(items):
+        if i:
+            gc.collect()
+        yield item
+
+
 def _fail(exc: EvbookError):
     click.echo(f"evbook: error: {_one_line(exc)}", err=True)
     sys.exit(exc.exit_code)
@@ -142,7 +153,7 @@ def check(books: tuple, engine: str, rtol: float):
         click.echo(report.text())
         sys.exit(0 if report.ok else 1)
     code = 0
-    for book in books:
+    for book in _each(books):
         try:
             report = check_workbook(book, engine=engine, rtol=rtol)
         except EvbookError as exc:
@@ -268,7 +279,7 @@ def snapshot(sources: tuple, output: Path | None, check_only: bool, rtol: float,
 
         sources = tuple(Path(p) for p in vehicle_paths(Path("."), [str(p) for p in sources]))
     try:
-        for source in sources:
+        for source in _each(sources):
             target = output or default_snapshot_path(source)
             if check_only:
                 if str(target) == "-":

@@ -11,6 +11,7 @@ checked against the working tree's results too.
 
 from __future__ import annotations
 
+import gc
 import io
 import json
 import os
@@ -176,11 +177,14 @@ class RepoReview:
 
 
 def _values(path: str):
-    """(values or None, error text) of one side, for a worker process."""
+    """(values or None, error text) of one side, for a worker process; the workbook's objects collected before
+    the next side (a workbook read is one reference cycle: see evbook.cli's garbage collector's schedule)."""
     try:
         return values_of(path), ""
     except EvbookError as exc:
         return None, " ".join(str(exc).split())
+    finally:
+        gc.collect()
 
 
 def _under(path: str, prefixes) -> bool:

@@ -169,7 +169,7 @@ def guard_existing(out: Path, inp, force: bool, data: bytes | None = None, exist
         return False
     if data is not None and existing == data:
         return False
-    if force:                              # replaced and kept, whatever its inputs: no need to read them
+    if force:                              # replaced and kept whatever its inputs (or a failure to read them)
         return True
     try:
         old = read_inputs(out, data=existing)

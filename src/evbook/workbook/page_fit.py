@@ -117,8 +117,8 @@ class FitSheet(Worksheet):
         self.keep_together: list = []     # (first_row, last_row) blocks not to split across pages
         self.row_heights: dict = {}       # row -> height [pt] set explicitly
         self.wrap_variant = None          # callable(fmt) -> the same format with text_wrap
-        self._rewrite: dict = {}          # (row, col) -> callable(fmt) writing the cell again
-        self.values: dict = {}            # (row, col) -> the number a numeric cell holds
+        self._rewrite: dict = {}          # (row, col) -> callable(fmt) writing a text or formula cell again
+        self.values: dict = {}            # (row, col) -> the number a numeric cell holds (the policy's cells)
         self.user_widths: dict = {}       # col -> width set by the writer (kept where nothing fits)
         self.number_policy = None         # callable(fmt, unit, value) -> policy format, or None to keep
         self.axis_cells: set = set()      # cells of sweep axes (their decimals follow the step)
@@ -133,6 +133,7 @@ class FitSheet(Worksheet):
             raise LimitExceeded(f"{self.name}!{xl_rowcol_to_cell(row, col)}: a text of {len(str(string)):,} "
                                 f"characters, above Excel's {MAX_CELL_TEXT:,} a cell (nothing is cut off)")
         self.shown[(row, col)] = (str(string), cell_format, False)
+        self.values.pop((row, col), None)
         self._rewrite[(row, col)] = lambda f: Worksheet.write_string(self, row, col, string, f)
         return super().write_string(row, col, string, cell_format)
 
@@ -141,7 +142,7 @@ class FitSheet(Worksheet):
         nf = getattr(cell_format, "num_format", "General") if cell_format is not None else "General"
         self.shown[(row, col)] = (_num_text(number, nf), cell_format, True)
         self.values[(row, col)] = float(number)
-        self._rewrite[(row, col)] = lambda f: Worksheet.write_number(self, row, col, number, f)
+        self._rewrite.pop((row, col), None)
         return super().write_number(row, col, number, cell_format)
 
     def _record_formula(self, row, col, cell_format, value):
@@ -154,6 +155,8 @@ class FitSheet(Worksheet):
             self.values[(row, col)] = float(value)
         else:
             shown, is_num = str(value), False
+        if not isinstance(value, (int, float)) or isinstance(value, bool):
+            self.values.pop((row, col), None)
         self.shown[(row, col)] = (shown, cell_format, is_num)
 
     @convert_cell_args
@@ -174,6 +177,7 @@ class FitSheet(Worksheet):
         out = super().write_url(row, col, url, cell_format, string, tip)
         self.shown[(row, col)] = (string or url, cell_format, False)
         self._rewrite.pop((row, col), None)
+        self.values.pop((row, col), None)
         return out
 
     @convert_cell_args
@@ -184,6 +188,8 @@ class FitSheet(Worksheet):
     @convert_cell_args
     def write_boolean(self, row, col, boolean, cell_format=None):
         self.shown[(row, col)] = ("TRUE" if boolean else "FALSE", cell_format, True)
+        self._rewrite.pop((row, col), None)
+        self.values.pop((row, col), None)
         return super().write_boolean(row, col, boolean, cell_format)
 
     def set_column(self, first_col, last_col=None, width=None, cell_format=None, options=None):
@@ -285,17 +291,18 @@ class FitSheet(Worksheet):
         headers = self.column_headers()
         for (row, col), value in self.values.items():
             text, fmt, is_num = self.shown[(row, col)]
-            if (row, col) not in self._rewrite:
-                continue
             if (row, col) in self.axis_cells:
                 continue                    # the writer chose the axis format from its step
+            cells = self.table.get(row, {})
+            if col not in cells:
+                continue                    # a write xlsxwriter refused (off the grid): nothing stored
             new = self.number_policy(fmt, self.unit_of(row, col, headers), value)
             if new is None or new is fmt:
                 continue
-            # the cell as xlsxwriter stored it, with the policy's format: what writing it again would store
-            # (a number or a formula keeps its text and value), without xlsxwriter's checks and formula
-            # preparation a second time (the F-150's policy pass 0.074 s -> 0.035 s a build)
-            cells = self.table[row]
+            # the cell as xlsxwriter stored it (a number, a formula or a one-cell array formula: the writes that
+            # set `values`, each of which a later write of another kind removes), with the policy's format: what
+            # writing it again would store, without xlsxwriter's checks and formula preparation a second time
+            # (the F-150's policy pass 0.074 s -> 0.035 s a build)
             cells[col] = cells[col]._replace(format=new)
             self.shown[(row, col)] = (_num_text(value, getattr(new, "num_format", "General")), new, True)
 
