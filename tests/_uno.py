@@ -9,6 +9,7 @@ where ``.ci/run`` installs both).
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import shutil
@@ -61,14 +62,21 @@ class UnoOffice:
         return Path(dst)
 
     def close(self):
-        if self.proc.poll() is None:
-            try:
-                self.proc.stdin.write(json.dumps({"quit": True}) + "\n")
-                self.proc.stdin.flush()
-                self.proc.wait(timeout=30)
-            except (OSError, subprocess.TimeoutExpired):
-                self.proc.kill()
-                self.proc.wait()
+        """Quit the driver (kill it if it does not quit) and close the three pipes to it: left open, each would
+        warn (ResourceWarning) whenever the collector frees it, in whatever test is running then."""
+        try:
+            if self.proc.poll() is None:
+                try:
+                    self.proc.stdin.write(json.dumps({"quit": True}) + "\n")
+                    self.proc.stdin.flush()
+                    self.proc.wait(timeout=30)
+                except (OSError, subprocess.TimeoutExpired):
+                    self.proc.kill()
+                    self.proc.wait()
+        finally:
+            for stream in (self.proc.stdin, self.proc.stdout, self.proc.stderr):
+                with contextlib.suppress(OSError):
+                    stream.close()
 
 
 def start_uno_office() -> UnoOffice:
