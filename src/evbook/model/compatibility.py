@@ -450,10 +450,9 @@ def count_rejections(results) -> Tally:
         for code in codes:
             by_reason[code] += 1
         if len(codes) == 1:
-            only[code] += 1
-    order = list(CODES)
-    return Tally(evaluated, passing, {k: by_reason[k] for k in order if by_reason[k]},
-                 {k: only[k] for k in order if only[k]})
+            (single,) = codes
+            only[single] += 1
+    return Tally(evaluated, passing, {k: n for k, n in by_reason.items() if n}, {k: n for k, n in only.items() if n})
 
 
 def merge_tallies(tallies) -> Tally:
