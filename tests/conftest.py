@@ -16,8 +16,12 @@ from vehicles import TEMPLATE, VEHICLES, variant, write_yaml
 def pytest_configure(config):
     """The garbage collector's schedule of evbook's commands (evbook.cli.GC_THRESHOLDS) in every worker: a
     worker holds the session's workbooks and engines' models, which the default schedule scans again and
-    again."""
+    again. evbook's optional cache off, whatever the environment running the suite sets (tests/test_cache.py
+    turns it on where it tests it)."""
+    import os
+
     gc.set_threshold(*GC_THRESHOLDS)
+    os.environ.pop("EVBOOK_CACHE", None)
 
 
 #: Session fixtures that are slow to make, each with its xdist group: with ``-n`` (``--dist loadgroup``,

@@ -574,6 +574,33 @@ def select(input_file: Path, catalogues: tuple, top: int, json_out: Path | None,
 
 
 @main.command()
+@click.option("--clear", is_flag=True, help="Remove every entry of the cache.")
+def cache(clear: bool):
+    """Where evbook's optional cache is, and its size (it is on when EVBOOK_CACHE is 1 or a folder).
+
+    The cache keeps the results of snapshot, review, review-repo and check that follow from a vehicle's
+    inputs alone, keyed by those inputs, evbook's code and its dependencies' versions (docs/development.md).
+    """
+    from .verify import cache as cache_mod
+
+    folder = cache_mod.cache_folder()
+    if folder is None:
+        click.echo(f"cache: off (set {cache_mod.ENVIRONMENT}=1 for ~/.cache/evbook, or to a folder)")
+        return
+    try:
+        folder = cache_mod.usable(folder)
+    except EvbookError as exc:
+        _fail(exc)
+    if clear:
+        click.echo(f"cache: {folder}: removed {cache_mod.clear(folder)} entries")
+        return
+    found = cache_mod.entries(folder)
+    size = sum(p.stat().st_size for p in found if p.exists())
+    click.echo(f"cache: {folder}: {len(found)} entries, {size / 1e6:.1f} MB (at most {cache_mod.MAX_ENTRIES} "
+               f"entries kept)")
+
+
+@main.command()
 def schema():
     """Print the JSON Schema (draft 2020-12) of the input file, for editors.
 

@@ -37,6 +37,7 @@ from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from .cache import cached
 from ..errors import EvbookError, InputError
 from ..io.loader import from_data
 from ..model.derived_inputs import derive_inputs
@@ -153,12 +154,14 @@ def _fmt_pair(old, new):
     return _fmt(old), _fmt(new)
 
 
-def _render(inputs):
-    """(models, the bytes of the workbook evbook builds from `inputs`, its Book): its cells, not laid out
-    (column fitting and page setup change no formula or value, tests/test_page_fit.py)."""
-    models = compute_models(inputs)
-    data, book = render(inputs, models, package=False, layout=False)
-    return models, data, book
+def _build_cells(inputs):
+    """The cells of the workbook evbook builds from `inputs` (:class:`~evbook.verify.cells.Cells`; from evbook's
+    cache when it is on, :mod:`evbook.verify.cache`), rendered but not laid out (column fitting and page setup change
+    no formula or value, tests/test_page_fit.py)."""
+    def build():
+        _, book = render(inputs, compute_models(inputs), package=False, layout=False)
+        return book_cells(book)
+    return cached("cells", inputs, build)
 
 
 def _cells_of_names(names: dict) -> dict:
@@ -342,12 +345,12 @@ def _builds(built_inputs, now_inputs, report: CheckReport):
     built = now = None
     try:
         if built_inputs is not None:
-            built = book_cells(_render(built_inputs)[2])
+            built = _build_cells(built_inputs)
         if now_inputs is not None:
             if built is not None and not report.typed:
                 now = built
             else:
-                now = book_cells(_render(now_inputs)[2])
+                now = _build_cells(now_inputs)
     except EvbookError as exc:
         report.findings.append(Finding("model", "inputs", str(exc).splitlines()[0]))
     return built, now

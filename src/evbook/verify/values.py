@@ -46,6 +46,7 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from .cache import cached
 from ..errors import EvbookError, UnreadableWorkbook
 from ..io.limits import MAX_XLSX_BYTES
 from ..io.loader import load
@@ -209,15 +210,23 @@ def summarise(values) -> tuple:
 
 
 # --------------------------------------------------------------------------- reading
-def _rendered(path: Path):
+def _rendered(path: Path, inp):
     """The workbook ``evbook build`` writes for a vehicle file, as read from its file, without writing it: the
     cells of the rendered book (:meth:`evbook.workbook.book_file.Snapshot.of_book`), not laid out (column
     fitting and page setup change no formula or value, tests/test_page_fit.py)."""
-    inp = load(path)
     _, book = render(inp, compute_models(inp), package=False, layout=False)
     wb = Snapshot.of_book(book)
     check_name_cells(wb, path)
     return wb
+
+
+def _values_of_vehicle(path: Path) -> Values:
+    """The named results of a vehicle file: its file read, then what its inputs give (from evbook's cache when
+    it is on, :mod:`evbook.verify.cache`), labelled with ``path``."""
+    inp = load(path)
+    out = cached("values", inp, lambda: _values_of_workbook(path, _rendered(path, inp)))
+    out.label = str(path)
+    return out
 
 
 def values_of(source, data: bytes | None = None) -> Values:
@@ -241,7 +250,7 @@ def values_of(source, data: bytes | None = None) -> Values:
     if data is None and suffix in SNAPSHOT_SUFFIXES:
         return read_snapshot(path, str(source))
     if data is None and suffix in YAML_SUFFIXES:
-        return _values_of_workbook(path, _rendered(path))
+        return _values_of_vehicle(path)
     if data is None and suffix != ".xlsx":
         raise EvbookError(f"{path}: not a vehicle file (.yaml, .yml), workbook (.xlsx) or snapshot (.tsv)")
     return _values_of_workbook(path, open_workbook(path, data=data, snapshot=True))

@@ -1,0 +1,223 @@
+"""An optional cache of what is pure: results evbook computes from a vehicle's inputs alone.
+
+Off unless the environment variable ``EVBOOK_CACHE`` turns it on: ``1`` (or ``on``, ``yes``, ``true``) for the
+folder ``$XDG_CACHE_HOME/evbook`` (``~/.cache/evbook`` by default), or a folder's path. ``0``, ``off`` or
+nothing leave it off, and it is off unless asked for in CI too, so a review never reads a result it did not
+compute. ``evbook cache`` tells where it is and how big it is; ``evbook cache --clear`` empties it.
+
+What it holds, each under its own kind:
+
+``values``
+    The named results of a vehicle file (:func:`evbook.verify.values.values_of`: ``evbook snapshot``,
+    ``review``, ``diff`` of snapshots, each side of ``review-repo``).
+``cells``
+    The cells of the workbook a build writes from given inputs (``evbook check`` compares a workbook with the
+    build its record names and, after an edit, with a build from the inputs as they stand).
+
+An entry's key is the SHA-256 of
+
+- its kind;
+- the inputs as the build record writes them (:func:`evbook.io.export.to_data`: every value with its unit as
+  typed, a catalogue part by the values it sets), and the file's name, which the Summary and Key sheets show.
+  It is the same record from which ``evbook check`` rebuilds the workbook it checks, so two inputs with one
+  record build one workbook (the check holds that on every template);
+- every drive cycle's samples as read (the record names a cycle of a CSV file by its path): the vehicle file
+  and its CSV files are read again by every command, so an edited CSV changes the key;
+- evbook's code: the content of every file of the installed package (its modules and its data: bundled drive
+  cycles, the parts catalogue, the EPA list), so an edited checkout never reads an entry of its former code;
+- the Python version and the version of every package evbook requires (numpy, scipy, xlsxwriter, ...).
+
+An entry is a pickle: the folder must be the user's own and writable by nobody else, or the command stops
+with one line that says so (a pickle from a folder others can write could run their code). An entry that
+cannot be read is computed again and replaced; a folder that cannot be written leaves the command's result
+as it is. Beyond :data:`MAX_ENTRIES` entries, the least recently used go.
+
+Measured on the F-150, whole process, median of 4 alternating with the cache off (docs/checking.md):
+``evbook snapshot`` 0.81 s -> 0.30 s, a ``check`` of an unchanged workbook 0.91 s -> 0.69 s, a check after a new
+typed edit 1.23 s -> 1.00 s, ``review-repo`` of five changed templates 2.35 s -> 1.43 s with the base side in the
+cache; a miss costs under 0.01 s.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import pickle
+import stat
+import sys
+import tempfile
+from pathlib import Path
+from typing import Callable, TypeVar
+
+from ..errors import EvbookError
+from ..io.export import to_data
+
+__all__ = ["ENVIRONMENT", "MAX_ENTRIES", "cache_folder", "cached", "clear", "entries", "key", "usable"]
+
+T = TypeVar("T")
+
+#: The environment variable that turns the cache on.
+ENVIRONMENT = "EVBOOK_CACHE"
+
+#: Entries kept (the least recently used beyond go): an F-150's entries are about 0.2 MB (values) and 1.3 MB
+#: (cells), so a full cache is a few hundred MB at most.
+MAX_ENTRIES = 256
+
+_OFF = ("", "0", "off", "no", "false")
+_ON = ("1", "on", "yes", "true")
+_HEADER = b"evbook cache 1\n"
+_SUFFIX = ".evbook-cache"
+_code_digest: list = []
+
+
+def cache_folder() -> Path | None:
+    """The cache's folder as ``EVBOOK_CACHE`` sets it, None when the cache is off (not created here)."""
+    value = os.environ.get(ENVIRONMENT, "").strip()
+    if value.lower() in _OFF:
+        return None
+    if value.lower() in _ON:
+        base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+        return Path(base) / "evbook"
+    return Path(value).expanduser()
+
+
+def usable(folder: Path) -> Path:
+    """``folder``, created (mode 700) if missing; EvbookError if it is not a folder of this user's alone."""
+    try:
+        folder.mkdir(mode=0o700, parents=True, exist_ok=True)
+        st = folder.stat()
+    except OSError as exc:
+        raise EvbookError(f"{ENVIRONMENT}={folder}: cannot use it as the cache's folder "
+                          f"({exc.strerror or exc})") from None
+    if not stat.S_ISDIR(st.st_mode):
+        raise EvbookError(f"{ENVIRONMENT}={folder}: not a folder")
+    if hasattr(os, "getuid") and st.st_uid != os.getuid() or st.st_mode & (stat.S_IWGRP | stat.S_IWOTH):
+        raise EvbookError(f"{ENVIRONMENT}={folder}: the cache's folder must be yours and writable by you alone "
+                          f"(its entries are pickles, which run code when read): chmod 700 it or name another")
+    return folder
+
+
+def _code() -> str:
+    """The digest of evbook's installed files (modules and data) and of its dependencies' versions, once a
+    process (about 0.01 s)."""
+    if not _code_digest:
+        from importlib import metadata
+
+        root = Path(__file__).resolve().parents[1]         # the evbook package
+        h = hashlib.sha256()
+        for path in sorted(p for p in root.rglob("*") if p.is_file() and "__pycache__" not in p.parts):
+            data = path.read_bytes()
+            h.update(f"{path.relative_to(root).as_posix()}\0{len(data)}\0".encode())
+            h.update(data)
+        h.update(sys.version.encode())
+        try:
+            required = metadata.requires("evbook") or []
+        except metadata.PackageNotFoundError:          # run from a source tree without installing
+            required = []
+        for req in sorted(r for r in required if "extra ==" not in r):
+            name = req.split(";")[0].split(">")[0].split("=")[0].split("<")[0].split("[")[0].strip()
+            try:
+                h.update(f"\0{name}={metadata.version(name)}".encode())
+            except metadata.PackageNotFoundError:
+                h.update(f"\0{name}=none".encode())
+        _code_digest.append(h.hexdigest())
+    return _code_digest[0]
+
+
+def key(kind: str, inputs) -> str:
+    """The key of ``kind``'s entry for ``inputs`` (:class:`evbook.io.inputs.Inputs`), a hexadecimal SHA-256."""
+    record = json.dumps(to_data(inputs), sort_keys=True, ensure_ascii=True, allow_nan=True)
+    h = hashlib.sha256(_HEADER)
+    parts = [kind, str(inputs.source or ""), record, _code()]
+    for c in inputs.cycles:      # the record names a CSV cycle by its path: the samples read from it count
+        parts += [f"{c.name}\0{c.source}\0{c.label}\0{c.file}", _samples(c.time), _samples(c.speed)]
+    for part in parts:
+        data = part if isinstance(part, bytes) else part.encode()
+        h.update(len(data).to_bytes(8, "little"))
+        h.update(data)
+    return h.hexdigest()
+
+
+def _samples(values) -> bytes:
+    import numpy as np
+
+    return np.ascontiguousarray(values, dtype="<f8").tobytes()
+
+
+def _read(path: Path):
+    """The entry's object, or raises (any failure is a miss)."""
+    with open(path, "rb") as fh:
+        data = fh.read()
+    if not data.startswith(_HEADER):
+        raise ValueError("not an entry")
+    obj = pickle.loads(data[len(_HEADER):])
+    os.utime(path)          # its time orders the least recently used
+    return obj
+
+
+def _write(folder: Path, path: Path, obj) -> None:
+    """Store ``obj`` as ``path`` (atomically: a reader sees the whole entry or none), then prune; a failure to
+    write leaves the cache as it was."""
+    try:
+        data = _HEADER + pickle.dumps(obj, protocol=pickle.HIGHEST_PROTOCOL)
+        fd, tmp = tempfile.mkstemp(dir=folder, prefix=".tmp-", suffix=_SUFFIX)
+        try:
+            with os.fdopen(fd, "wb") as fh:
+                fh.write(data)
+            os.replace(tmp, path)
+        except BaseException:
+            os.unlink(tmp)
+            raise
+        _prune(folder)
+    except (OSError, pickle.PicklingError, TypeError, AttributeError):
+        pass
+
+
+def entries(folder: Path) -> list:
+    """The entries of the cache's folder, least recently used first."""
+    out = []
+    for p in folder.glob(f"*{_SUFFIX}"):
+        if p.name.startswith(".tmp-"):
+            continue
+        try:
+            out.append((p.stat().st_mtime_ns, p))
+        except OSError:
+            continue
+    return [p for _, p in sorted(out)]
+
+
+def _prune(folder: Path) -> None:
+    for p in entries(folder)[:-MAX_ENTRIES]:
+        try:
+            p.unlink()
+        except OSError:
+            pass
+
+
+def clear(folder: Path) -> int:
+    """Remove every entry of the cache's folder (nothing else); returns how many."""
+    n = 0
+    for p in folder.glob(f"*{_SUFFIX}"):
+        try:
+            p.unlink()
+            n += 1
+        except OSError:
+            pass
+    return n
+
+
+def cached(kind: str, inputs, compute: Callable[[], T]) -> T:
+    """``compute()``, or what it gave before for the same ``kind``, inputs and code when the cache is on."""
+    folder = cache_folder()
+    if folder is None:
+        return compute()
+    folder = usable(folder)
+    path = folder / f"{kind}-{key(kind, inputs)}{_SUFFIX}"
+    try:
+        return _read(path)
+    except Exception:                 # missing, truncated, of another format: computed again
+        pass
+    obj = compute()
+    _write(folder, path, obj)
+    return obj
