@@ -77,7 +77,13 @@ def cache_folder() -> Path | None:
     if value.lower() in _OFF:
         return None
     if value.lower() in _ON:
-        base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+        base = os.environ.get("XDG_CACHE_HOME")
+        if not base:
+            try:
+                base = str(Path.home() / ".cache")
+            except (RuntimeError, KeyError):          # no home folder known (HOME unset, no passwd entry)
+                raise EvbookError(f"{ENVIRONMENT}={value}: no home folder to keep the cache in; set "
+                                  f"{ENVIRONMENT} to a folder") from None
         return Path(base) / "evbook"
     return Path(value).expanduser()
 
