@@ -6,6 +6,8 @@ templates by name for review-repo) it prints
 - the whole process, median of ``--runs`` after one warm-up, and its ratio to a bare ``python -c pass`` and to
   importing the dependencies alone (numpy, scipy, pandas, openpyxl, xlsxwriter, pint, PyYAML, click), so a
   figure read on another machine compares by its ratio;
+- the same commands with the optional cache on (``EVBOOK_CACHE``; its entries made by the warm-up run), the
+  figures of a second run of a command on unchanged inputs;
 - the import of each command's module, as a new process;
 - in one process, under cProfile, the phases of a build, a check and a snapshot: load, each model of the
   pipeline (the functions ``compute_models`` calls, by module), render, each sheet (the functions the writer
@@ -40,18 +42,19 @@ ROOT = Path(__file__).resolve().parents[1]
 DEPENDENCIES = "numpy, scipy, pandas, openpyxl, xlsxwriter, pint, yaml, click"
 EVBOOK = [sys.executable, "-m", "evbook"]
 ENV = {**os.environ, "GIT_AUTHOR_NAME": "b", "GIT_AUTHOR_EMAIL": "b@example.org", "GIT_COMMITTER_NAME": "b",
-       "GIT_COMMITTER_EMAIL": "b@example.org"}
+       "GIT_COMMITTER_EMAIL": "b@example.org", "EVBOOK_CACHE": "0"}     # the cache off, except where named
 
 
-def wall(cmd: list, runs: int, cwd=None, warm_up: bool = True) -> float:
+def wall(cmd: list, runs: int, cwd=None, warm_up: bool = True, env=None) -> float:
     """Median wall-clock seconds of ``cmd`` as a new process, after one warm-up run (unless ``warm_up`` is
-    False: the suite's smoke run)."""
+    False: the suite's smoke run); ``env`` the environment (default :data:`ENV`)."""
+    env = env or ENV
     if warm_up:
-        subprocess.run(cmd, capture_output=True, cwd=cwd, env=ENV)
+        subprocess.run(cmd, capture_output=True, cwd=cwd, env=env)
     times = []
     for _ in range(runs):
         t = time.perf_counter()
-        r = subprocess.run(cmd, capture_output=True, text=True, cwd=cwd, env=ENV)
+        r = subprocess.run(cmd, capture_output=True, text=True, cwd=cwd, env=env)
         times.append(time.perf_counter() - t)
         if r.returncode not in (0, 1):
             raise SystemExit(f"{' '.join(map(str, cmd))}: exit {r.returncode}: {r.stderr.strip()[-300:]}")
@@ -157,9 +160,9 @@ def profile_snapshot(template: Path) -> None:
         print(f"    {label:<46} {cumulative(st, module, name) / total * 100:5.1f} %")
 
 
-def review_repo_case(tmp: Path, runs: int) -> float:
+def review_repo_case(tmp: Path, runs: int, env=None, folder: str = "repo") -> float:
     """review-repo of the first five templates (by name), each changed on a branch, against main."""
-    repo = tmp / "repo"
+    repo = tmp / folder
     (repo / "templates").mkdir(parents=True)
     names = sorted(p.name for p in (ROOT / "templates").glob("*.yaml"))[:5]
     for n in names:
@@ -174,7 +177,7 @@ def review_repo_case(tmp: Path, runs: int) -> float:
         p.write_text(p.read_text() + "\nnotes: changed on the branch\n" if "\nnotes:" not in p.read_text()
                      else p.read_text().replace("\nnotes:", "\nnotes: changed on the branch.", 1))
     subprocess.run(git + ["commit", "-qam", "change"], check=True, env=ENV)
-    return wall(EVBOOK + ["review-repo", "--base", "main", "--format", "text"], runs, cwd=repo)
+    return wall(EVBOOK + ["review-repo", "--base", "main", "--format", "text"], runs, cwd=repo, env=env)
 
 
 def main():
@@ -217,6 +220,17 @@ def main():
             wall(EVBOOK + ["review", str(f150), str(heavier)], args.runs, warm_up=warm), bare, deps)
         if not args.quick:
             row("evbook review-repo (5 templates, each changed)", review_repo_case(tmp, args.runs), bare, deps)
+            # the optional cache on, every entry made by the warm-up run (a second run of the same command)
+            cached = {**ENV, "EVBOOK_CACHE": str(tmp / "cache")}
+            print("  with the cache on (EVBOOK_CACHE), after the warm-up made its entries:")
+            row("evbook check (the F-150 workbook)", wall(EVBOOK + ["check", str(book)], args.runs, env=cached),
+                bare, deps)
+            row("evbook snapshot templates/f150.yaml",
+                wall(EVBOOK + ["snapshot", str(f150), "-o", str(snap)], args.runs, env=cached), bare, deps)
+            row("evbook review f150.yaml heavier.yaml",
+                wall(EVBOOK + ["review", str(f150), str(heavier)], args.runs, env=cached), bare, deps)
+            row("evbook review-repo (5 templates, each changed)",
+                review_repo_case(tmp, args.runs, env=cached, folder="repo-cached"), bare, deps)
         profile_build(f150, tmp / "profiled.xlsx")
         profile_check(book)
         profile_snapshot(f150)
