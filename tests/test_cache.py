@@ -110,16 +110,22 @@ def test_an_edited_input_or_drive_cycle_file_is_computed_anew(cache_on, computat
 
 
 def _bumped(value):
-    """Another valid-looking value of a typed leaf (None when the leaf is no number)."""
-    if isinstance(value, bool) or not isinstance(value, (int, float, str)):
+    """Another value of a typed leaf: a number (alone, with its unit, or in a table row) 1 % larger, a text with
+    a word more; None for what is neither."""
+    if isinstance(value, bool):
         return None
     if isinstance(value, (int, float)):
         return value * 1.01 if value else 0.01
+    if isinstance(value, list):
+        row = [_bumped(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else v for v in value]
+        return row if row != value else None
+    if not isinstance(value, str):
+        return None
     head, _, unit = value.partition(" ")
     try:
         number = float(head)
     except ValueError:
-        return None
+        return value + " (edited)"
     return f"{number * 1.01 if number else 0.01!r} {unit}".strip()
 
 
@@ -134,17 +140,18 @@ def _set(data, dotted, value):
         node[last] = value
 
 
-@pytest.mark.parametrize("template", ["f150", "f150-tesla-modules", "f150-conversion", "ioniq5_awd"])
-def test_every_typed_number_of_a_template_reaches_the_key(template):
-    """Each number of the file (a value with its unit, a ratio, a motor table's row), changed by 1 %, gives
-    another key: an input the build record left out would let a changed vehicle read the old one's results."""
+@pytest.mark.parametrize("template", ["f150", "f150-tesla-modules", "f150-conversion", "ioniq5_awd",
+                                      "vw-beetle-hyper9-tesla"])
+def test_every_typed_value_of_a_template_and_its_name_reach_the_key(template):
+    """Each value of the file (a number with its unit, a ratio, a motor table's row, a text) changed, and the
+    file's name, give another key: an input the key left out would let a changed vehicle read the old one's
+    results."""
     path = ROOT / "templates" / f"{template}.yaml"
     data = yaml.safe_load(path.read_text())
     base = cache.key("values", from_data(data, source=path.name, base_dir=path.parent))
-    changed = 0
+    assert cache.key("values", from_data(data, source="renamed.yaml", base_dir=path.parent)) != base
+    changed = set()
     for dotted, value in flatten(data).items():
-        if isinstance(value, list):
-            continue
         bumped = _bumped(value)
         if bumped is None:
             continue
@@ -152,11 +159,56 @@ def test_every_typed_number_of_a_template_reaches_the_key(template):
         _set(edited, dotted, bumped)
         try:
             inp = from_data(edited, source=path.name, base_dir=path.parent)
-        except EvbookError:              # beyond a bound: not a vehicle
+        except EvbookError:              # beyond a bound, or a text that names nothing: not a vehicle
             continue
         assert cache.key("values", inp) != base, dotted
-        changed += 1
-    assert changed >= 15
+        changed.add(_kind(value))
+    rows = any(isinstance(v, list) and _bumped(v) is not None for v in flatten(data).values())
+    assert changed == {"number", "text"} | ({"row"} if rows else set())
+
+
+def _kind(value) -> str:
+    if isinstance(value, list):
+        return "row"
+    if isinstance(value, str) and _bumped(value).endswith(" (edited)"):
+        return "text"
+    return "number"
+
+
+def test_a_catalogue_part_and_its_values_typed_in_get_two_keys():
+    """They build other cells (the Inputs sheet's source column names the part) though their build records are
+    equal: the key is of the inputs whole, not of the record."""
+    from evbook.io.export import to_data, to_yaml
+
+    path = ROOT / "templates" / "vw-beetle-hyper9-tesla.yaml"
+    by_part = load(path)
+    typed = from_data(yaml.safe_load(to_yaml(by_part)), source=path.name, base_dir=path.parent)
+    assert to_data(typed) == to_data(by_part)
+    assert cache.key("cells", typed) != cache.key("cells", by_part)
+
+
+def test_a_negative_zero_is_another_key():
+    data = yaml.safe_load(TEMPLATE.read_text())
+    base = cache.key("values", from_data(data, source=TEMPLATE.name))
+    data["environment"]["grade"] = "-0 deg"
+    assert data != yaml.safe_load(TEMPLATE.read_text())
+    assert cache.key("values", from_data(data, source=TEMPLATE.name)) != base
+
+
+def test_the_code_digest_follows_every_file_of_the_package(tmp_path):
+    import shutil
+
+    import evbook
+
+    copy = tmp_path / "evbook"
+    shutil.copytree(os.path.dirname(evbook.__file__), copy, ignore=shutil.ignore_patterns("__pycache__"))
+    first = cache.code_digest(copy)
+    assert cache.code_digest(copy) == first
+    catalogue = sorted((copy / "data" / "parts").rglob("*.*"))[0]
+    catalogue.write_bytes(catalogue.read_bytes() + b"\n")
+    second = cache.code_digest(copy)
+    (copy / "physics" / "steady.py").write_text((copy / "physics" / "steady.py").read_text() + "\n# edited\n")
+    assert len({first, second, cache.code_digest(copy)}) == 3
 
 
 def test_the_key_follows_evbooks_code_and_the_kind(monkeypatch):

@@ -579,7 +579,7 @@ def cache(clear: bool):
     """Where evbook's optional cache is, and its size (it is on when EVBOOK_CACHE is 1 or a folder).
 
     The cache keeps the results of snapshot, review, review-repo and check that follow from a vehicle's
-    inputs alone, keyed by those inputs, evbook's code and its dependencies' versions (docs/development.md).
+    inputs alone, keyed by those inputs, evbook's code and the installed packages' versions (docs/checking.md).
     """
     from .verify import cache as cache_mod
 

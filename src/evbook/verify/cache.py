@@ -17,15 +17,21 @@ What it holds, each under its own kind:
 An entry's key is the SHA-256 of
 
 - its kind;
-- the inputs as the build record writes them (:func:`evbook.io.export.to_data`: every value with its unit as
-  typed, a catalogue part by the values it sets), and the file's name, which the Summary and Key sheets show.
-  It is the same record from which ``evbook check`` rebuilds the workbook it checks, so two inputs with one
-  record build one workbook (the check holds that on every template);
-- every drive cycle's samples as read (the record names a cycle of a CSV file by its path): the vehicle file
-  and its CSV files are read again by every command, so an edited CSV changes the key;
-- evbook's code: the content of every file of the installed package (its modules and its data: bundled drive
-  cycles, the parts catalogue, the EPA list), so an edited checkout never reads an entry of its former code;
-- the Python version and the version of every package evbook requires (numpy, scipy, xlsxwriter, ...).
+- the inputs whole, as loaded (their pickle, :class:`evbook.io.inputs.Inputs`): every value with its unit as
+  typed, the text of every source column (a catalogue part's name), the file's name (the Summary and Key
+  sheets show it), the lines of its keys, every drive cycle's samples as read. The vehicle file and its CSV
+  files are read again by every command, so an edit of either changes the key (a comment that moves a key to
+  another line too: a miss, never a wrong hit). A key of the whole object, not of the build record
+  (:func:`evbook.io.export.to_data`), which leaves out a catalogue part's name (the Inputs sheet's source
+  column shows it), the sign of a zero and a CSV cycle's samples;
+- evbook's code (:func:`code_digest`): the content of every file of the package (its modules and its data:
+  bundled drive cycles, the parts catalogue, the EPA list), so an edited checkout never reads an entry of its
+  former code;
+- the Python version, the platform and the name and version of every installed distribution (numpy, scipy,
+  xlsxwriter and what they depend on), read from the folders of ``sys.path``.
+
+Not in the key: a dependency patched in place under the same version, and the machine (a cache folder is for
+the machine that made it: do not restore one across machines). After either, ``evbook cache --clear``.
 
 An entry is a pickle: the folder must be the user's own and writable by nobody else, or the command stops
 with one line that says so (a pickle from a folder others can write could run their code). An entry that
@@ -41,9 +47,9 @@ cache; a miss costs under 0.01 s.
 from __future__ import annotations
 
 import hashlib
-import json
 import os
 import pickle
+import platform
 import stat
 import sys
 import tempfile
@@ -51,16 +57,15 @@ from pathlib import Path
 from typing import Callable, TypeVar
 
 from ..errors import EvbookError
-from ..io.export import to_data
 
-__all__ = ["ENVIRONMENT", "MAX_ENTRIES", "cache_folder", "cached", "clear", "entries", "key", "usable"]
+__all__ = ["ENVIRONMENT", "MAX_ENTRIES", "cache_folder", "cached", "clear", "code_digest", "entries", "key", "usable"]
 
 T = TypeVar("T")
 
 #: The environment variable that turns the cache on.
 ENVIRONMENT = "EVBOOK_CACHE"
 
-#: Entries kept (the least recently used beyond go): an F-150's entries are about 0.2 MB (values) and 1.3 MB
+#: Entries kept (the least recently used beyond go): an F-150's entries are 0.04 MB (values) and 1.2-1.4 MB
 #: (cells), so a full cache is a few hundred MB at most.
 MAX_ENTRIES = 256
 
@@ -104,51 +109,53 @@ def usable(folder: Path) -> Path:
     return folder
 
 
-def _code() -> str:
-    """The digest of evbook's installed files (modules and data) and of its dependencies' versions, once a
-    process (about 0.01 s)."""
-    if not _code_digest:
-        from importlib import metadata
-
-        root = Path(__file__).resolve().parents[1]         # the evbook package
-        h = hashlib.sha256()
-        for path in sorted(p for p in root.rglob("*") if p.is_file() and "__pycache__" not in p.parts):
-            data = path.read_bytes()
-            h.update(f"{path.relative_to(root).as_posix()}\0{len(data)}\0".encode())
-            h.update(data)
-        h.update(sys.version.encode())
-        try:
-            required = metadata.requires("evbook") or []
-        except metadata.PackageNotFoundError:          # run from a source tree without installing
-            required = []
-        for req in sorted(r for r in required if "extra ==" not in r):
-            name = req.split(";")[0].split(">")[0].split("=")[0].split("<")[0].split("[")[0].strip()
-            try:
-                h.update(f"\0{name}={metadata.version(name)}".encode())
-            except metadata.PackageNotFoundError:
-                h.update(f"\0{name}=none".encode())
-        _code_digest.append(h.hexdigest())
-    return _code_digest[0]
-
-
-def key(kind: str, inputs) -> str:
-    """The key of ``kind``'s entry for ``inputs`` (:class:`evbook.io.inputs.Inputs`), a hexadecimal SHA-256."""
-    record = json.dumps(to_data(inputs), sort_keys=True, ensure_ascii=True, allow_nan=True)
-    h = hashlib.sha256(_HEADER)
-    parts = [kind, str(inputs.source or ""), record, _code()]
-    for c in inputs.cycles:      # the record names a CSV cycle by its path: the samples read from it count
-        parts += [f"{c.name}\0{c.source}\0{c.label}\0{c.file}", _samples(c.time), _samples(c.speed)]
-    for part in parts:
-        data = part if isinstance(part, bytes) else part.encode()
-        h.update(len(data).to_bytes(8, "little"))
+def code_digest(root: Path | None = None) -> str:
+    """The digest of evbook's files under ``root`` (default: the package itself; modules and data), the Python
+    version, the platform and every installed distribution's name and version; the package's once a process
+    (about 0.01 s)."""
+    if root is None and _code_digest:
+        return _code_digest[0]
+    folder = root if root is not None else Path(__file__).resolve().parents[1]       # the evbook package
+    h = hashlib.sha256()
+    for path in sorted(p for p in folder.rglob("*") if p.is_file() and "__pycache__" not in p.parts):
+        data = path.read_bytes()
+        h.update(f"{path.relative_to(folder).as_posix()}\0{len(data)}\0".encode())
         h.update(data)
+    h.update(f"\0{sys.version}\0{sys.platform}\0{platform.machine()}".encode())
+    for name in _distributions():
+        h.update(f"\0{name}".encode())
+    if root is None:
+        _code_digest.append(h.hexdigest())
     return h.hexdigest()
 
 
-def _samples(values) -> bytes:
-    import numpy as np
+def _distributions() -> list:
+    """The installed distributions, ``name-version.dist-info`` (or ``.egg-info``) of every folder of
+    ``sys.path`` (not the current folder), sorted: 0.3 ms, where :mod:`importlib.metadata` takes 20-50 ms."""
+    found = set()
+    for entry in sys.path:
+        if not entry:
+            continue
+        try:
+            names = os.listdir(entry)
+        except OSError:
+            continue
+        found.update(f"{entry}/{n}" for n in names if n.endswith((".dist-info", ".egg-info")))
+    return sorted(found)
 
-    return np.ascontiguousarray(values, dtype="<f8").tobytes()
+
+def key(kind: str, inputs) -> str | None:
+    """The key of ``kind``'s entry for ``inputs`` (:class:`evbook.io.inputs.Inputs`), a hexadecimal SHA-256;
+    None for inputs that cannot be pickled (then nothing is cached)."""
+    try:
+        state = pickle.dumps(inputs, protocol=5)
+    except (pickle.PicklingError, TypeError, AttributeError):
+        return None
+    h = hashlib.sha256(_HEADER)
+    for part in (kind.encode(), state, code_digest().encode()):
+        h.update(len(part).to_bytes(8, "little"))
+        h.update(part)
+    return h.hexdigest()
 
 
 def _read(path: Path):
@@ -204,7 +211,7 @@ def _prune(folder: Path) -> None:
 def clear(folder: Path) -> int:
     """Remove every entry of the cache's folder (nothing else); returns how many."""
     n = 0
-    for p in folder.glob(f"*{_SUFFIX}"):
+    for p in entries(folder):
         try:
             p.unlink()
             n += 1
@@ -219,7 +226,10 @@ def cached(kind: str, inputs, compute: Callable[[], T]) -> T:
     if folder is None:
         return compute()
     folder = usable(folder)
-    path = folder / f"{kind}-{key(kind, inputs)}{_SUFFIX}"
+    digest = key(kind, inputs)
+    if digest is None:
+        return compute()
+    path = folder / f"{kind}-{digest}{_SUFFIX}"
     try:
         return _read(path)
     except Exception:                 # missing, truncated, of another format: computed again
