@@ -198,6 +198,24 @@ def test_csv_cycle_next_to_the_yaml_file_and_rebuild_from_the_workbook(tmp_path)
         assert v2[k] == pytest.approx(v[k], rel=1e-14)
 
 
+def test_check_of_an_unedited_workbook_with_a_csv_cycle_names_no_input_and_reads_no_file(tmp_path, monkeypatch):
+    """The build record holds the CSV's trace, as the Cycles sheet does: nothing was typed differently, and the
+    check compares with the trace the build used wherever it runs (here from a folder without the file, and
+    with the file since changed)."""
+    from evbook.verify.check import check_workbook
+
+    (tmp_path / "route.csv").write_text("time [min], speed [km/h]\n0, 0\n1, 60\n3, 60\n4, 0\n")
+    y = write_yaml(tmp_path / "r.yaml", variant(cycles=["udds", "route.csv"]))
+    x = tmp_path / "r.xlsx"
+    build_workbook(y, x)
+    (tmp_path / "route.csv").write_text("time [min], speed [km/h]\n0, 0\n1, 90\n3, 90\n4, 0\n")
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    monkeypatch.chdir(elsewhere)
+    report = check_workbook(x)
+    assert report.typed == [] and report.ok and report.notes == [], report.text()
+
+
 @pytest.mark.parametrize("changes,message", [
     (dict(cycles=["udds", "ftp75"]), r"cycles\[1\]: unknown cycle 'ftp75'; bundled cycles: udds, hwfet, us06, wltc_3b"),
     (dict(cycles=["missing.csv"]), r"cycles\[0\]: .*missing.csv: cycle file not found"),

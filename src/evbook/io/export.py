@@ -2,12 +2,14 @@
 
 YAML -> workbook -> YAML gives back the same values and units: every
 dimensional value is written as ``"<number> <unit>"`` with the number in its
-shortest exact form (``repr``) and the unit text unchanged.
+shortest exact form (``repr``) and the unit text unchanged. A drive cycle of a
+CSV file is written as its trace (the workbook holds the trace, not the file).
 """
 
 from __future__ import annotations
 
 from . import inputs as inputs_mod
+from .cycle_data import BUNDLED
 from .declaration import AXLE_GEAR_KEYS, AXLE_MOTOR_BLOCKS, FILE_ORDER, PART_GROUPS, RATING_KEYS
 from .fields import BlockField, PartField, format_number
 
@@ -16,6 +18,17 @@ def _num(x):
     if isinstance(x, float) and x.is_integer() and abs(x) < 1e15:
         return int(x)
     return x
+
+
+def _cycle_data(spec, cycle) -> str | dict:
+    """A ``cycles:`` entry: a bundled cycle by its name, any other as its trace in SI with its source (a CSV
+    file's too, by the path as typed): the data a workbook's Cycles sheet holds and gives back, so that the
+    build record names the trace the build used, not a path that a check would read again from wherever it
+    runs."""
+    if isinstance(spec, str) and spec in BUNDLED:
+        return spec
+    return {"name": cycle.name, "source": spec if isinstance(spec, str) else spec.get("source", "inline"),
+            "time_s": [_num(float(x)) for x in cycle.time], "speed_mps": [_num(float(x)) for x in cycle.speed]}
 
 
 def to_data(inp: inputs_mod.Inputs) -> dict:
@@ -53,11 +66,7 @@ def to_data(inp: inputs_mod.Inputs) -> dict:
     if inp.range_cycle:
         data.setdefault("requirements", {})["range_cycle"] = inp.range_cycle
     if inp.cycle_specs:
-        data["cycles"] = [spec if isinstance(spec, str) else
-                          {"name": spec["name"], "source": spec.get("source", "inline"),
-                           "time_s": [_num(float(x)) for x in spec["time_s"]],
-                           "speed_mps": [_num(float(x)) for x in spec["speed_mps"]]}
-                          for spec in inp.cycle_specs]
+        data["cycles"] = [_cycle_data(spec, cycle) for spec, cycle in zip(inp.cycle_specs, inp.cycles)]
     if inp.si.get("vehicle_driven_axle") == "all":
         for block in AXLE_MOTOR_BLOCKS:
             data[block] = _motor_block(inp, block, inp.motors[block.split("_")[0]])
