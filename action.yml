@@ -112,6 +112,8 @@ runs:
     - name: Check the committed workbooks
       id: check
       shell: bash
+      env:
+        EVBOOK_CACHE: "0"        # evbook's optional cache off: every result reported is computed here
       run: |
         set +e
         git ls-files -z '*.xlsx' | xargs -0 -r evbook check
@@ -126,6 +128,7 @@ runs:
         TOLERANCES: ${{ inputs.tolerances }}
         TOL: ${{ inputs.tol }}
         PATHS: ${{ inputs.paths }}
+        EVBOOK_CACHE: "0"
       run: |
         args=(--base "$BASE" --markdown evbook-report.md --json evbook-report.json --format text)
         if [ -n "$FAIL_ON" ]; then args+=(--fail-on "$FAIL_ON"); fi
