@@ -44,17 +44,6 @@ def _tune_gc() -> None:
         _freeze_at_exit.append(atexit.register(gc.freeze))
 
 
-def _each(items):
-    """The items of a command that handles several workbooks, with a full collection between two: a workbook
-    read with openpyxl is one reference cycle (its cells point to their sheet), which :data:`GC_THRESHOLDS`
-    frees late; `evbook check` of 44 workbooks in one process peaked at 252 MB without it (161 MB with Python's
-    default schedule)."""
-    for i, item in enumerate(items):
-        if i:
-            gc.collect()
-        yield item
-
-
 def _fail(exc: EvbookError):
     click.echo(f"evbook: error: {_one_line(exc)}", err=True)
     sys.exit(exc.exit_code)
@@ -143,7 +132,8 @@ def check(books: tuple, engine: str, rtol: float):
     Exit 0 when all agree, 1 when results are stale or something disagrees, 2 when the file cannot be read
     (with several workbooks: the highest of their codes, each reported).
     """
-    from .verify.check import check_workbook
+    from .verify.check import check_workbook, report_or_failed
+    from .verify.processes import Failed, in_processes
 
     if len(books) == 1:
         try:
@@ -153,12 +143,10 @@ def check(books: tuple, engine: str, rtol: float):
         click.echo(report.text())
         sys.exit(0 if report.ok else 1)
     code = 0
-    for book in _each(books):
-        try:
-            report = check_workbook(book, engine=engine, rtol=rtol)
-        except EvbookError as exc:
-            click.echo(f"evbook: error: {_one_line(exc)}", err=True)
-            code = max(code, exc.exit_code)
+    for report in in_processes(report_or_failed, [(book, engine, rtol) for book in books]):
+        if isinstance(report, Failed):
+            click.echo(f"evbook: error: {report.line()}", err=True)
+            code = max(code, report.exit_code)
             continue
         click.echo(report.text())
         code = max(code, 0 if report.ok else 1)
@@ -268,7 +256,8 @@ def snapshot(sources: tuple, output: Path | None, check_only: bool, rtol: float,
     no path: the same vehicle gives the same file. Exit 0 written or up to date, 1 stale (--check), 2 bad input.
     """
     from .io.safefile import write_text_file
-    from .verify.values import check_snapshot, default_snapshot_path, snapshot_text, values_of
+    from .verify.processes import in_processes
+    from .verify.values import check_snapshot, default_snapshot_path, snapshot_text, values_from, values_or_failed
 
     if output is not None and len(sources) > 1:
         _fail(EvbookError("-o names one snapshot file: give one source, or none of -o for <name>.values.tsv "
@@ -279,12 +268,13 @@ def snapshot(sources: tuple, output: Path | None, check_only: bool, rtol: float,
 
         sources = tuple(Path(p) for p in vehicle_paths(Path("."), [str(p) for p in sources]))
     try:
-        for source in _each(sources):
+        if check_only and str(output) == "-":
+            raise EvbookError("--check compares with a snapshot file: -o - has none")
+        # every source's results at once (in processes), then each written or checked in order
+        for source, fresh in zip(sources, in_processes(values_or_failed, sources)):
             target = output or default_snapshot_path(source)
             if check_only:
-                if str(target) == "-":
-                    raise EvbookError("--check compares with a snapshot file: -o - has none")
-                diffs = check_snapshot(target, source, rtol=rtol)
+                diffs = check_snapshot(target, source, rtol=rtol, fresh=fresh)
                 if diffs:
                     stale += 1
                     click.echo(f"{target}: STALE: {len(diffs)} line{'s differ' if len(diffs) != 1 else ' differs'} from "
@@ -294,7 +284,7 @@ def snapshot(sources: tuple, output: Path | None, check_only: bool, rtol: float,
                 else:
                     click.echo(f"{target}: up to date with {source}")
                 continue
-            text = snapshot_text(values_of(source))
+            text = snapshot_text(values_from(fresh))
             if str(target) == "-":
                 click.echo(text, nl=False)
                 continue
@@ -386,12 +376,14 @@ def review(old: Path, new: Path, fmt, markdown_out, json_out, max_bytes, fail_on
     (c) headline outputs old → new, Δ, Δ %, (d) every other named result that changed, (e) names added,
     removed or moved. Exit 0, or 1 per --fail-on, 2 on bad input.
     """
+    from .verify.processes import in_processes
     from .verify.review import DEFAULT_MAX_BYTES, exit_code, render_json, render_markdown, render_text, review as rv
-    from .verify.values import values_of
+    from .verify.values import values_from, values_or_failed
 
     try:
         chosen, tolerances = _review_setup(fail_on, tol_file, tol_specs)
-        r = rv(values_of(old), values_of(new), tolerances)
+        old_values, new_values = in_processes(values_or_failed, [old, new])     # the two sides at once
+        r = rv(values_from(old_values), values_from(new_values), tolerances)
         _emit(fmt, _renderer(r, chosen, max_bytes or DEFAULT_MAX_BYTES, render_markdown, render_json, render_text),
               markdown_out, json_out)
     except EvbookError as exc:

@@ -53,6 +53,7 @@ from ..workbook.writer import render
 from . import engines, xleval
 from .cells import book_cells, read_cells, recompute_formulas
 from .compare import number_text
+from .processes import Failed
 from .headline import headline_rank
 
 ENGINES = ("auto", "xleval", "libreoffice", "gnumeric", "formulas")
@@ -541,3 +542,13 @@ def check_workbook(path, engine: str = "auto", rtol: float = 1e-9) -> CheckRepor
     _value_findings(file, values, now, skip, stale_cells, where, report)
     _live_run(values, now, report)
     return report
+
+
+def report_or_failed(job: tuple) -> CheckReport | Failed:
+    """:func:`check_workbook` of ``(path, engine, rtol)`` for a worker of
+    :func:`evbook.verify.processes.in_processes`: the report, or what went wrong."""
+    path, engine, rtol = job
+    try:
+        return check_workbook(path, engine=engine, rtol=rtol)
+    except EvbookError as exc:
+        return Failed.of(exc)

@@ -11,7 +11,6 @@ checked against the working tree's results too.
 
 from __future__ import annotations
 
-import gc
 import io
 import json
 import os
@@ -19,7 +18,6 @@ import re
 import subprocess
 import tarfile
 import tempfile
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -28,7 +26,8 @@ import yaml
 from ..errors import EvbookError
 from .review import (REPO_FAIL_ON as DEFAULT_FAIL_ON, SCHEMA_VERSION, Review, Section, Tolerances, bounded, code_span, render_text,
                      report_sections, review, summary_line)
-from .values import default_snapshot_path, read_snapshot, snapshot_differences, values_of
+from .processes import Failed, in_processes
+from .values import default_snapshot_path, read_snapshot, snapshot_differences, values_or_failed
 
 __all__ = ["RepoReview", "VehicleEntry", "review_repo", "vehicle_paths"]
 
@@ -176,17 +175,6 @@ class RepoReview:
         return 1 if self.failed_on(fail_on) else 0
 
 
-def _values(path: str):
-    """(values or None, error text) of one side, for a worker process; the workbook's objects collected before
-    the next side (a workbook read is one reference cycle: see evbook.cli's garbage collector's schedule)."""
-    try:
-        return values_of(path), ""
-    except EvbookError as exc:
-        return None, " ".join(str(exc).split())
-    finally:
-        gc.collect()
-
-
 def _under(path: str, prefixes) -> bool:
     return not prefixes or any(path == p or path.startswith(p.rstrip("/") + "/") for p in prefixes)
 
@@ -223,12 +211,8 @@ def review_repo(root, base: str = "origin/main", tolerances: Tolerances | None =
         jobs = [(p, str(base_tree / p)) for p in paths if p in old_paths and p not in same] + \
                [(p, str(root / p)) for p in paths if p in new_paths
                 and (p not in same or default_snapshot_path(root / p).is_file() and not p.endswith(".xlsx"))]
-        n = workers or min(4, os.cpu_count() or 1)
-        if n > 1 and len(jobs) > 1:
-            with ProcessPoolExecutor(max_workers=n) as pool:
-                results = list(pool.map(_values, [j[1] for j in jobs]))
-        else:
-            results = [_values(j[1]) for j in jobs]
+        results = [(None, r.line()) if isinstance(r, Failed) else (r, "")
+                   for r in in_processes(values_or_failed, [j[1] for j in jobs], workers)]
     got = {(p, src.startswith(str(base_tree))): res for (p, src), res in zip(jobs, results)}
     for p in paths:
         old = got.get((p, True))

@@ -59,11 +59,13 @@ from ..workbook.readback import read_raw
 from ..workbook.book_file import Snapshot, check_name_cells, name_area, open_workbook
 from ..workbook.writer import render
 from . import xleval
+from .processes import Failed
 from .cells import names_units, read_cells, recompute_formulas
 from .compare import ATOL, EMPTY, Value, number_text
 
 __all__ = ["CELL_COLUMNS", "KINDS", "NamedValue", "Values", "SnapshotError", "values_of", "parse_snapshot",
-           "read_snapshot", "SNAPSHOT_HEADER", "snapshot_text", "check_snapshot", "textconv", "value_column"]
+           "read_snapshot", "SNAPSHOT_HEADER", "snapshot_text", "check_snapshot", "textconv", "value_column",
+           "values_or_failed", "values_from"]
 
 #: Kinds of a named value, and of a cell of the cell table.
 KINDS = ("input", "formula", "python")
@@ -456,8 +458,25 @@ def snapshot_differences(old: Values, new: Values, rtol: float = 1e-9) -> list[s
     return out
 
 
-def check_snapshot(snapshot_path, source, rtol: float = 1e-9) -> list[str]:
-    """The differences between a committed snapshot and the fresh results of `source` (empty: up to date).
+def values_or_failed(source) -> Values | Failed:
+    """:func:`values_of` for a worker of :func:`evbook.verify.processes.in_processes`: the results, or what
+    went wrong."""
+    try:
+        return values_of(source)
+    except EvbookError as exc:
+        return Failed.of(exc)
+
+
+def values_from(result: Values | Failed) -> Values:
+    """The results of :func:`values_or_failed`; its error raised again."""
+    if isinstance(result, Failed):
+        raise result.error()
+    return result
+
+
+def check_snapshot(snapshot_path, source, rtol: float = 1e-9, fresh: Values | Failed | None = None) -> list[str]:
+    """The differences between a committed snapshot and the fresh results of `source` (empty: up to date);
+    ``fresh``: those results if already computed (:func:`values_or_failed`).
 
     A missing snapshot file is one difference (it has to be written)."""
     snapshot_path = Path(snapshot_path)
@@ -466,7 +485,7 @@ def check_snapshot(snapshot_path, source, rtol: float = 1e-9) -> list[str]:
     committed = values_of(snapshot_path) if snapshot_path.suffix.lower() in SNAPSHOT_SUFFIXES else None
     if committed is None:
         raise SnapshotError(f"{snapshot_path}: a snapshot file ends in .tsv")
-    return snapshot_differences(committed, values_of(source), rtol)
+    return snapshot_differences(committed, values_of(source) if fresh is None else values_from(fresh), rtol)
 
 
 def default_snapshot_path(source) -> Path:
