@@ -10,7 +10,7 @@ import threading
 
 import pytest
 
-from evbook.errors import InputError
+from evbook.errors import EvbookError, InputError
 from evbook.verify import processes
 from vehicles import TEMPLATE
 
@@ -28,6 +28,12 @@ def fails_on_three(x):
         return processes.Failed.of(exc)
 
 
+#: the tests that fork whatever threads the test process has run on the worker of the other tests that fork it,
+#: before the dask tests leave their client's threads there (tests/test_hostile.py)
+FORKS = pytest.mark.xdist_group("process-state")
+
+
+@FORKS
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="workers are forked on Linux only")
 def test_results_come_in_the_order_of_the_items_from_forked_workers(monkeypatch):
     monkeypatch.setattr(processes.threading, "active_count", lambda: 1)   # whatever threads the suite has
@@ -53,6 +59,7 @@ def test_one_item_runs_here():
     assert processes.in_processes(square_and_pid, [5]) == [(25, os.getpid())]
 
 
+@FORKS
 def test_an_error_comes_back_with_its_words_and_exit_code(monkeypatch):
     monkeypatch.setattr(processes.threading, "active_count", lambda: 1)
     got = processes.in_processes(fails_on_three, [1, 3], workers=2)
@@ -87,3 +94,53 @@ def test_check_of_several_books_reports_each_in_order_with_the_worst_exit_code(t
     done = _evbook("check", str(template_book), str(broken), str(template_book), cwd=tmp_path)
     assert done.returncode == 2 == alone[1].returncode and alone[0].returncode == 0
     assert done.stdout == alone[0].stdout * 2 and done.stderr == alone[1].stderr
+
+
+#: Which build the stand-in below fails: "record" (the build of record) or "now" (the inputs as they stand).
+FAILING = {}
+
+
+def failing_build(inputs):
+    """A stand-in for the check's build of cells (a forked worker inherits it) that raises, with a message of two
+    lines, for the build :data:`FAILING` names."""
+    from evbook.errors import EvbookError
+
+    if ("(build record)" in str(inputs.source)) == (FAILING["which"] == "record"):
+        raise EvbookError("the model cannot run these inputs\nsecond line")
+    return FAILING["real"](inputs)
+
+
+@FORKS
+@pytest.mark.slow
+@pytest.mark.parametrize("fork", [True, False])
+@pytest.mark.parametrize("which", ["record", "now"])
+def test_a_build_that_fails_in_check_is_one_finding_of_its_first_line(template_book, monkeypatch, fork, which):
+    import openpyxl
+
+    from evbook.verify import check
+
+    cell = check.read_raw(openpyxl.load_workbook(template_book), template_book.name)[1]
+    wb = openpyxl.load_workbook(template_book)
+    address = dict(cell)[("battery", "mass")].split("!")[1]
+    wb["Inputs"][address] = 1500
+    wb.save(template_book)
+    monkeypatch.setitem(FAILING, "which", which)
+    monkeypatch.setitem(FAILING, "real", check._build_cells)
+    monkeypatch.setattr(check, "_build_cells", failing_build)
+    monkeypatch.setattr(processes, "may_fork", lambda: fork)
+    report = check.check_workbook(template_book)
+    model = [f for f in report.findings if f.kind == "model"]
+    assert [(f.where, f.message) for f in model] == [("inputs", "the model cannot run these inputs")]
+    assert not report.ok and report.stale is None
+    assert not any(f.kind == "python" for f in report.findings)       # nothing compared with a failed build
+
+
+def killed(x):
+    os.kill(os.getpid(), 9)
+
+
+@FORKS
+def test_a_worker_killed_is_one_error_not_a_traceback(monkeypatch):
+    monkeypatch.setattr(processes, "may_fork", lambda: True)
+    with pytest.raises(EvbookError, match="worker process of evbook ended abruptly"):
+        processes.in_processes(killed, [1, 2])

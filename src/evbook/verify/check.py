@@ -37,7 +37,7 @@ from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .cache import cached
+from .cache import cache_folder, cached
 from ..errors import EvbookError, InputError
 from ..io.loader import from_data
 from ..model.derived_inputs import derive_inputs
@@ -53,7 +53,7 @@ from ..workbook.writer import render
 from . import engines, xleval
 from .cells import book_cells, read_cells, recompute_formulas
 from .compare import number_text
-from .processes import Failed
+from .processes import Failed, in_background
 from .headline import headline_rank
 
 ENGINES = ("auto", "xleval", "libreoffice", "gnumeric", "formulas")
@@ -340,21 +340,39 @@ def _inputs(wb, path: Path, record, report: CheckReport):
     return built_inputs, now_inputs
 
 
-def _builds(built_inputs, now_inputs, report: CheckReport):
-    """(what this workbook's build wrote, what the Python model gives for the inputs as they stand), as
-    :class:`~evbook.verify.cells.Cells` or None."""
-    built = now = None
+def cells_or_failed(inputs):
+    """:func:`_build_cells` for a worker of :func:`evbook.verify.processes.in_background`: the cells, or what
+    went wrong."""
     try:
-        if built_inputs is not None:
-            built = _build_cells(built_inputs)
-        if now_inputs is not None:
-            if built is not None and not report.typed:
-                now = built
-            else:
-                now = _build_cells(now_inputs)
+        return _build_cells(inputs)
     except EvbookError as exc:
-        report.findings.append(Finding("model", "inputs", str(exc).splitlines()[0]))
-    return built, now
+        return Failed.of(exc)
+
+
+def _start_builds(built_inputs, now_inputs, report: CheckReport):
+    """Start the builds of what this workbook's build wrote and of what the Python model gives for the inputs as
+    they stand, in worker processes while this one evaluates the file's formulas
+    (:func:`evbook.verify.processes.in_background`; here when evbook's cache is on, whose entries are read
+    sooner than a worker starts). Returns the function that waits for them: ``(built, now)``, as
+    :class:`~evbook.verify.cells.Cells` or None; a build that fails is a finding, and after a failed build of
+    record neither is compared."""
+    again = now_inputs is not None and (built_inputs is None or bool(report.typed))
+    jobs = {k: v for k, v in (("built", built_inputs), ("now", now_inputs if again else None)) if v is not None}
+    pending = (in_background if cache_folder() is None else _here)(cells_or_failed, list(jobs.values()))
+
+    def results():
+        got = dict(zip(jobs, pending()))
+        built, now = got.get("built"), got.get("now")
+        for cells in (built, now):       # the first failure is a finding; nothing after it is compared
+            if isinstance(cells, Failed):
+                report.findings.append(Finding("model", "inputs", cells.message.splitlines()[0]))
+                return (None, None) if cells is built else (built, None)
+        return built, now if again else (built if now_inputs is not None else None)
+    return results
+
+
+def _here(fn, items):
+    return lambda: [fn(item) for item in items]
 
 
 def _structure(wb, ref, file, where, add) -> set:
@@ -515,7 +533,9 @@ def check_workbook(path, engine: str = "auto", rtol: float = 1e-9) -> CheckRepor
     built_inputs, now_inputs = _inputs(wb, path, record, report)
     file = read_cells(path, wb)
     report.formulas = len(file.formulas)
-    built, now = _builds(built_inputs, now_inputs, report)
+    builds = _start_builds(built_inputs, now_inputs, report)
+    values = _engine_values(engine, recalculated, file, wb, path, report)
+    built, now = builds()
     ref = built or now
     names_of = _names_by_cell(ref.names) if ref else {}
 
@@ -526,7 +546,6 @@ def check_workbook(path, engine: str = "auto", rtol: float = 1e-9) -> CheckRepor
 
     python = record.python if record is not None else {}
     overwritten = _structure(wb, ref, file, where, report.findings.append) if ref is not None else set()
-    values = _engine_values(engine, recalculated, file, wb, path, report)
     _false_checks(file, values, names_of, where, report.findings.append)
     differing = _stale(path, python, file, now, values, names_of, where, report)
     stale_cells = set(c for c, _, _ in differing)
