@@ -19,6 +19,11 @@ def square_and_pid(x):
     return x * x, os.getpid()
 
 
+def pids_within(x):
+    """This worker's pid, and the pids that its own three items ran in."""
+    return os.getpid(), {pid for _, pid in processes.in_processes(square_and_pid, range(3), workers=2)}
+
+
 def fails_on_three(x):
     try:
         if x == 3:
@@ -40,6 +45,19 @@ def test_results_come_in_the_order_of_the_items_from_forked_workers(monkeypatch)
     got = processes.in_processes(square_and_pid, range(7), workers=2)
     assert [v for v, _ in got] == [x * x for x in range(7)]
     assert os.getpid() not in {pid for _, pid in got}
+
+
+@FORKS
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="workers are forked on Linux only")
+def test_a_worker_runs_its_own_items_in_itself(monkeypatch):
+    """Work already spread over the CPUs forks no more processes: a check of each of several workbooks builds in
+    its own worker (five processes on two CPUs before: slower, and
+    about 1.3 times the memory)."""
+    monkeypatch.setattr(processes.threading, "active_count", lambda: 1)
+    assert processes.may_fork()
+    got = processes.in_processes(pids_within, range(2), workers=2)
+    assert all(inner == {worker} for worker, inner in got)
+    assert os.getpid() not in {worker for worker, _ in got}
 
 
 def test_with_another_thread_alive_the_items_run_here_in_order():

@@ -18,7 +18,10 @@ Measured, whole process, median of 6 alternating with the code that ran the item
 import 0.48 s; the outputs byte-identical): ``review`` of the F-150 and a heavier F-150 1.48 s -> 1.19 s;
 ``check`` of five templates' workbooks 3.31 s -> 2.26 s; ``snapshot --check`` of five templates 3.34 s -> 2.34 s;
 ``check`` of the F-150 with a typed battery mass (two builds beside the formulas' evaluation) 1.55 s -> 1.33 s,
-of the unedited F-150 1.13 s -> 1.09 s. (The two CPUs of this machine give 1.3-1.5 times one, not two.)
+of the unedited F-150 1.13 s -> 1.09 s. (The two CPUs of this machine give 1.3-1.5 times one, not two.) A worker
+forks none of its own: ``check`` of 20 workbooks (five templates' four times), median of 3 alternating with
+workers that forked their builds again (five processes on two CPUs), the dependencies' import about 1.0 s:
+18.3 s -> 14.5 s, the peak memory (proportional set size of all its processes) 305 MB -> 212-255 MB.
 """
 
 from __future__ import annotations
@@ -41,6 +44,10 @@ T = TypeVar("T")
 
 #: Worker processes at most (and at most the CPUs).
 MAX_WORKERS = 4
+
+#: True in a worker process: its work is already one of those spread over the CPUs, so it forks no workers of
+#: its own (a ``check`` of each of several workbooks builds in its worker, not in two more processes).
+_IN_WORKER = False
 
 
 @dataclass(frozen=True)
@@ -66,8 +73,8 @@ class Failed:
 
 
 def may_fork() -> bool:
-    """Whether this process may fork its workers: Linux, and no Python thread but this one."""
-    return sys.platform.startswith("linux") and threading.active_count() == 1
+    """Whether this process may fork its workers: Linux, no Python thread but this one, and not itself a worker."""
+    return sys.platform.startswith("linux") and threading.active_count() == 1 and not _IN_WORKER
 
 
 def in_processes(fn: Callable[..., T], items: Iterable, workers: int | None = None) -> list[T]:
@@ -94,7 +101,7 @@ def in_background(fn: Callable[..., T], items: Iterable, workers: int | None = N
                 out.append(fn(item))
             return out
         return here
-    pool = ProcessPoolExecutor(max_workers=n, mp_context=multiprocessing.get_context("fork"))
+    pool = ProcessPoolExecutor(max_workers=n, mp_context=multiprocessing.get_context("fork"), initializer=_worker)
     futures = [pool.submit(_collected, fn, item) for item in items]
 
     def results():
@@ -105,6 +112,12 @@ def in_background(fn: Callable[..., T], items: Iterable, workers: int | None = N
         finally:
             pool.shutdown()
     return results
+
+
+def _worker():
+    """A worker's start: it runs its items in order, in itself."""
+    global _IN_WORKER
+    _IN_WORKER = True
 
 
 def _collected(fn, item):
