@@ -358,7 +358,7 @@ def _start_builds(built_inputs, now_inputs, report: CheckReport):
     record neither is compared."""
     again = now_inputs is not None and (built_inputs is None or bool(report.typed))
     jobs = {k: v for k, v in (("built", built_inputs), ("now", now_inputs if again else None)) if v is not None}
-    pending = (in_background if cache_folder() is None else _here)(cells_or_failed, list(jobs.values()))
+    pending = in_background(cells_or_failed, list(jobs.values()), fork=cache_folder() is None)
 
     def results():
         got = dict(zip(jobs, pending()))
@@ -370,9 +370,6 @@ def _start_builds(built_inputs, now_inputs, report: CheckReport):
         return built, now if again else (built if now_inputs is not None else None)
     return results
 
-
-def _here(fn, items):
-    return lambda: [fn(item) for item in items]
 
 
 def _structure(wb, ref, file, where, add) -> set:

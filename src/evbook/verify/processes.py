@@ -85,14 +85,16 @@ def in_processes(fn: Callable[..., T], items: Iterable, workers: int | None = No
     return in_background(fn, items, workers)() if len(items) > 1 else [fn(item) for item in items]
 
 
-def in_background(fn: Callable[..., T], items: Iterable, workers: int | None = None) -> Callable[[], list[T]]:
+def in_background(fn: Callable[..., T], items: Iterable, workers: int | None = None,
+                  fork: bool = True) -> Callable[[], list[T]]:
     """Start ``[fn(item) for item in items]`` in up to ``workers`` forked processes (default: one an item, at
     most the CPUs and :data:`MAX_WORKERS`) where :func:`may_fork`, and give the function that waits for the
-    results, in the order of the items; this process goes on meanwhile. Where a fork is unsafe, that function
-    computes them here, in order."""
+    results, in the order of the items; this process goes on meanwhile. Where a fork is unsafe, or with
+    ``fork=False`` (work that is quicker here than a worker's start), that function computes them here, in
+    order."""
     items = list(items)
     n = min(workers or len(items), MAX_WORKERS, os.cpu_count() or 1, len(items))
-    if n < 1 or not may_fork():
+    if n < 1 or not fork or not may_fork():
         def here():
             out = []
             for i, item in enumerate(items):
